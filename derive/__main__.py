@@ -1,0 +1,5 @@
+import sys
+
+from .core.build import main
+
+sys.exit(main())

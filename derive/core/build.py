@@ -1,0 +1,132 @@
+"""`make derive`: run every paper's derivation, render templates, write generated/.
+
+Each paper package exposes `build(progress) -> PaperOutput`.  The driver
+  * renders the kernels of each paper through the templates,
+  * writes REPORT.md from the formula registries,
+  * writes MANIFEST.json: sha256 of every input (derive/, templates/, requirements.txt) and
+    every output file, and the tool versions;
+  * is a no-op (without importing SymPy) when the manifest's input hash matches the tree and
+    the outputs are intact; `--force` rebuilds, `--out DIR` writes elsewhere (freshness test).
+Output is byte-deterministic: no dates, no absolute paths, sorted keys.
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import pathlib
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+INPUT_DIRS = ("derive", "templates")
+INPUT_FILES = ("requirements.txt",)
+MANIFEST = "MANIFEST.json"
+
+
+def input_files(root=ROOT):
+    files = []
+    for d in INPUT_DIRS:
+        for p in sorted((root / d).rglob("*")):
+            if p.is_file() and "__pycache__" not in p.parts and p.suffix in (".py", ".j2"):
+                files.append(p)
+    files += [root / f for f in INPUT_FILES]
+    return files
+
+
+def input_hash(root=ROOT):
+    h = hashlib.sha256()
+    for p in input_files(root):
+        h.update(str(p.relative_to(root)).encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def file_hash(path):
+    return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
+
+
+def up_to_date(out_dir, root=ROOT):
+    man = pathlib.Path(out_dir) / MANIFEST
+    if not man.exists():
+        return False
+    data = json.loads(man.read_text())
+    if data.get("input_sha256") != input_hash(root):
+        return False
+    return all((pathlib.Path(out_dir) / f).exists() and file_hash(pathlib.Path(out_dir) / f) == h
+               for f, h in data["outputs"].items())
+
+
+def tool_versions():
+    import jinja2
+    import mpmath
+    import sympy
+    return {"python": "%d.%d" % sys.version_info[:2], "sympy": sympy.__version__,
+            "jinja2": jinja2.__version__, "mpmath": mpmath.__version__}
+
+
+class Progress:
+    """Progress lines on stderr with elapsed time."""
+
+    def __init__(self, quiet=False):
+        self.t0 = time.perf_counter()
+        self.quiet = quiet
+
+    def __call__(self, msg):
+        if not self.quiet:
+            print(f"[derive {time.perf_counter() - self.t0:6.1f}s] {msg}", file=sys.stderr, flush=True)
+
+
+def generate(progress):
+    """Run all papers; return {relative path: text} (MANIFEST excluded)."""
+    from ..wgx import build as wgx_build
+    from . import report
+    from .codegen import render_kernels, template_environment
+
+    env = template_environment(ROOT / "templates")
+    versions = tool_versions()
+    files, papers = {}, []
+    for paper_build in (wgx_build,):
+        out = paper_build.build(progress)
+        header = dict(out.header_info, tool_versions=", ".join(f"{k} {v}" for k, v in versions.items()))
+        progress(f"{out.key}: rendering {len(out.kernels)} kernels")
+        files.update(render_kernels(out.kernels, template_env=env, module=out.module,
+                                    prefix=out.prefix, header_info=header))
+        papers.append(out)
+    progress("writing REPORT.md")
+    files["REPORT.md"] = report.render(env, papers, versions)
+    return files, versions
+
+
+def write_tree(files, out_dir, versions, root=ROOT):
+    out_dir = pathlib.Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    keep = set(files) | {MANIFEST}
+    for p in sorted(out_dir.rglob("*")):          # remove stale generated files
+        if p.is_file() and str(p.relative_to(out_dir)) not in keep:
+            p.unlink()
+    for rel, text in sorted(files.items()):
+        path = out_dir / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if not path.exists() or path.read_text() != text:
+            path.write_text(text)
+    manifest = {"input_sha256": input_hash(root), "tool_versions": versions,
+                "outputs": {rel: hashlib.sha256(text.encode()).hexdigest()
+                            for rel, text in sorted(files.items())}}
+    (out_dir / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default=str(ROOT / "generated"), help="output directory")
+    ap.add_argument("--force", action="store_true", help="rebuild even if up to date")
+    ap.add_argument("--quiet", action="store_true")
+    a = ap.parse_args(argv)
+    progress = Progress(a.quiet)
+    if not a.force and up_to_date(a.out):
+        progress(f"{a.out} is up to date (inputs unchanged); use --force to rebuild")
+        return 0
+    files, versions = generate(progress)
+    write_tree(files, a.out, versions)
+    progress(f"wrote {len(files) + 1} files to {os.path.relpath(a.out)}")
+    return 0

@@ -1,0 +1,170 @@
+"""Code generation: SymPy expressions -> C99 and numpy kernels through Jinja templates.
+
+One small core, one printer per target.  Templates (templates/c, templates/python) hold layout
+and names only; every mathematical decision (variables, CSE, printing) is made here.
+
+Printer pitfalls fixed for both targets, so that C and numpy evaluate the *same* sequence of
+floating-point operations (and give bit-identical results on IEEE hardware without FMA
+contraction, which ISO C99 mode leaves off by default):
+  * small integer powers are written as repeated multiplication, negative ones as 1.0/(...);
+    x**(1/2) as sqrt(x);
+  * rationals as (p.0/q.0); no M_PI (not ISO C), no long-double 'L' suffixes;
+  * relational / boolean expressions as && || in C and numpy.logical_and/or in Python.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+from typing import Sequence
+
+import jinja2
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+from sympy.printing.numpy import NumPyPrinter
+
+MAX_UNROLLED_POWER = 16
+
+
+class _KernelPrinterMixin:
+    """Shared printing rules: powers, rationals, pi."""
+
+    def _print_Pow(self, expr):
+        base, exp = expr.base, expr.exp
+        if exp.is_Integer and 0 < abs(int(exp)) <= MAX_UNROLLED_POWER:
+            b = self.parenthesize(base, sp.printing.precedence.PRECEDENCE["Mul"] + 1)
+            prod = "*".join([b] * abs(int(exp)))
+            if exp < 0:
+                return f"1.0/({prod})"
+            return prod if exp == 1 else f"({prod})"
+        if exp == sp.S.Half:
+            return f"{self._sqrt_name}({self._print(base)})"
+        if exp == -sp.S.Half:
+            return f"1.0/{self._sqrt_name}({self._print(base)})"
+        return super()._print_Pow(expr)
+
+    def _print_Rational(self, expr):
+        return f"{expr.p}.0/{expr.q}.0"
+
+    def _print_Pi(self, expr):
+        return "3.14159265358979323846"
+
+
+class CPrinter(_KernelPrinterMixin, C99CodePrinter):
+    _sqrt_name = "sqrt"
+
+    def _print_Integer(self, expr):
+        return f"{int(expr)}.0"
+
+
+class PythonPrinter(_KernelPrinterMixin, NumPyPrinter):
+    _sqrt_name = "np.sqrt"
+
+    def __init__(self, settings=None):
+        super().__init__(settings)
+        self._module = "np"
+
+    def _module_format(self, fqn, register=True):
+        return super()._module_format(fqn, register).replace("numpy.", "np.")
+
+    def _print_Integer(self, expr):
+        return f"{int(expr)}.0"
+
+    def _chain(self, func, expr):
+        args = [self._print(a) for a in sorted(expr.args, key=sp.default_sort_key)]
+        out = args[0]
+        for a in args[1:]:
+            out = f"np.{func}({out}, {a})"
+        return out
+
+    def _print_And(self, expr):
+        return self._chain("logical_and", expr)
+
+    def _print_Or(self, expr):
+        return self._chain("logical_or", expr)
+
+
+@dataclasses.dataclass(frozen=True)
+class Arg:
+    name: str
+    doc: str          # meaning and units
+
+
+@dataclasses.dataclass
+class Kernel:
+    """One generated function.
+
+    name      : Python name (the C name is prefix + name)
+    args      : inputs, in interface order
+    outputs   : (name, expression, doc) in order; a single output is returned as a scalar
+    kind      : "real" (returns doubles) or "bool" (returns a predicate)
+    steps     : definitions (symbol, expression) evaluated before the outputs, in order;
+                they name the nondimensional variables and are not touched by CSE
+    equations : ids of the equations implemented, e.g. ["wgx:eq17"]
+    """
+    name: str
+    doc: str
+    args: Sequence[Arg]
+    outputs: Sequence[tuple]
+    kind: str = "real"
+    steps: Sequence[tuple] = ()
+    equations: Sequence[str] = ()
+    batch: bool = False            # also emit a C loop over arrays (prefix + name + "_n")
+
+    def body(self):
+        """Steps + CSE of the outputs -> (assignments, output expressions, op count)."""
+        exprs = [e for _, e, _ in self.outputs]
+        repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), optimizations="basic",
+                               order="canonical")
+        assignments = _prune(list(self.steps) + list(repl), reduced)
+        ops = sum(sp.count_ops(e) for _, e in assignments) + sum(sp.count_ops(e) for e in reduced)
+        return assignments, reduced, int(ops)
+
+
+def _prune(assignments, results):
+    """Drop definitions that no result depends on (C compilers warn on unused variables)."""
+    needed = set().union(*[e.free_symbols for e in results])
+    kept = []
+    for sym, expr in reversed(assignments):
+        if sym in needed:
+            kept.append((sym, expr))
+            needed |= expr.free_symbols
+    return kept[::-1]
+
+
+def render_kernels(kernels, *, template_env, module, prefix, header_info):
+    """Render the C header, C source and Python module for a list of kernels.
+
+    Returns {relative path: text}.
+    """
+    cprint, pprint = CPrinter(), PythonPrinter()
+    items = []
+    for k in kernels:
+        assignments, reduced, ops = k.body()
+        used = set().union(*[e.free_symbols for _, e in assignments], *[e.free_symbols for e in reduced])
+        used_names = {str(u) for u in used}
+        items.append({
+            "kernel": k,
+            "unused": [a.name for a in k.args if a.name not in used_names],
+            "c_name": prefix + k.name,
+            "ops": ops,
+            "c_steps": [(str(s), cprint.doprint(e)) for s, e in assignments],
+            "py_steps": [(str(s), pprint.doprint(e)) for s, e in assignments],
+            "c_outputs": [(name, cprint.doprint(e), doc) for (name, _, doc), e in zip(k.outputs, reduced)],
+            "py_outputs": [(name, pprint.doprint(e), doc) for (name, _, doc), e in zip(k.outputs, reduced)],
+        })
+    ctx = dict(module=module, prefix=prefix, items=items, **header_info)
+    files = {}
+    for tpl, path in (("c/header.h.j2", f"c/{module}.h"), ("c/source.c.j2", f"c/{module}.c"),
+                      ("python/module.py.j2", f"python/{module}.py")):
+        files[path] = template_env.get_template(tpl).render(**ctx).rstrip() + "\n"
+    return files
+
+
+def template_environment(template_dir):
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir)),
+                              keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
+                              undefined=jinja2.StrictUndefined)
+
+
+def sha256_text(text):
+    return hashlib.sha256(text.encode()).hexdigest()

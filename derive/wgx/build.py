@@ -1,0 +1,33 @@
+"""WGX paper entry point for `make derive`: registry entries + kernels."""
+import dataclasses
+
+
+@dataclasses.dataclass
+class PaperOutput:
+    key: str
+    title: str
+    module: str
+    prefix: str
+    header_info: dict
+    kernels: list
+    entries: list            # registry entries (derive.core.registry.Entry), checked
+    notes: dict              # extra report sections {title: markdown}
+
+
+PAPER = ("Y. Wang, H. Gui, S. Xu, \"Stability of the relative equilibria of a rigid body in a "
+         "J2 gravity field\" (AAS conference paper)")
+
+
+def build(progress):
+    from . import comparisons, kernels
+    progress("wgx: deriving model, equilibria, characteristic polynomial")
+    ks = kernels.kernels()
+    progress("wgx: comparing with the printed formulas")
+    entries, notes = comparisons.entries(progress)
+    return PaperOutput(
+        key="wgx", title="Wang, Gui & Xu (J2)", module="wang_gui_xu", prefix="wgx_",
+        header_info=dict(title="rigid body in a J2 field: relative equilibria and linear stability",
+                         paper=PAPER,
+                         equations="(17), (38)-(40), Appendix A.1-A.5, (45) corrected",
+                         derive_step="python -m derive: derive/wgx/kernels.py"),
+        kernels=ks, entries=entries, notes=notes)

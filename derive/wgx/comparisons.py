@@ -1,0 +1,5 @@
+"""Registry entries: each derived formula against its printed transcription."""
+
+
+def entries(progress):
+    return [], {}

@@ -1,0 +1,33 @@
+"""Linear-stability criterion (39)-(40) and the classical region (45), derived.
+
+Criterion: the eigenvalues of D(z_e) are s = +-sqrt(x) with x the roots of the quadratic
+(in-plane) and cubic (out-of-plane) factors of (38) in x = s^2.  Linear stability needs all
+s on the imaginary axis (Property 1), i.e. all x real and negative.  For a real monic
+polynomial this holds iff its discriminant is >= 0 (all roots real) and all coefficients are
+> 0 (Descartes / Vieta: real roots all negative iff the coefficients have no sign change).
+
+Classical region: the small-body, J2 = 0 limit of (38).  With i = I/(m Re^2) -> 0 the quartic
+and sextic factor into the Keplerian orbital factors (x + n^2) and the attitude factors of a
+rigid body on a circular orbit (pitch; roll-yaw), from which the conditions follow with the
+same criterion.  Nothing from (45) is used.
+"""
+import sympy as sp
+
+from .symbols import Ixx, Iyy, Izz
+
+x = sp.Symbol("x")      # x = s^2 / n^2 where used nondimensionally
+sigma_x, sigma_y = sp.symbols("sigma_x sigma_y", real=True)
+
+
+def real_negative_roots_conditions(coeffs):
+    """Conditions for all roots of the monic x^k + c_{k-1} x^{k-1} + ... + c_0 to be real and
+    negative: [discriminant >= 0, c_{k-1} > 0, ..., c_0 > 0]."""
+    generic = sp.symbols(f"c0:{len(coeffs)}")      # discriminant of the generic polynomial,
+    disc = sp.discriminant(sp.Poly([1, *generic], x), x)   # then substituted (fast, no expansion)
+    disc = disc.xreplace(dict(zip(generic, coeffs)))
+    return [sp.Ge(disc, 0)] + [sp.Gt(c, 0) for c in coeffs]
+
+
+def sigmas(Ixx=Ixx, Iyy=Iyy, Izz=Izz):
+    """sigma_x = (Izz - Iyy)/Ixx, sigma_y = (Izz - Ixx)/Iyy as defined in Eq. (42)."""
+    return (Izz - Iyy) / Ixx, (Izz - Ixx) / Iyy
