@@ -109,6 +109,7 @@ class Kernel:
     steps: Sequence[tuple] = ()
     equations: Sequence[str] = ()
     batch: bool = False            # also emit a C loop over arrays (prefix + name + "_n")
+    shape: tuple = ()              # matrix-valued kernel: outputs are the row-major entries
 
     def body(self):
         """Steps + CSE of the outputs -> (assignments, output expressions, op count)."""

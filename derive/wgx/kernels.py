@@ -14,7 +14,7 @@ import sympy as sp
 
 from ..core.codegen import Arg, Kernel
 from . import nondimensional as ND
-from .linear import char_coefficients
+from .linear import char_coefficients, direct_linearisation, system_matrix
 from .stability import real_negative_roots_conditions, x
 from .equilibria import omega_e_squared
 from .symbols import Ixx, Iyy, Izz, Omega, Re, eps, m, mu
@@ -105,6 +105,9 @@ def kernels():
         return sp.Mul(const, *[sp.expand(f) ** k for f, k in factors], evaluate=False) / den
 
     sx, sy = classical.sigma_x, classical.sigma_y
+    free_args = args("mu", "Omega", "Re", "eps", "m", "Ixx", "Iyy", "Izz")
+    D = system_matrix()
+    J = direct_linearisation()
     return [
         Kernel("omega_e_squared",
                "Omega_e^2 at the relative equilibrium (21) with R_e along body axis i, Eq. (17).",
@@ -149,4 +152,14 @@ def kernels():
                args("sigma_x", "sigma_y"),
                [("stable", sp.And(classical.region(), sp.Lt(sx, 0)), "inside region II")],
                kind="bool", equations=["wgx:eq45"]),
+        Kernel("system_matrix",
+               "Linear system matrix D(z_e) = B(z_e) Hess F(z_e), Eq. (35), Omega free; state order\n"
+               "z = (Pi, gamma, R, P) of Eq. (9).  For eigenvalue cross-checks and benchmarks.",
+               free_args, [(f"D{i}{j}", D[i, j], "D(z_e)") for i in range(12) for j in range(12)],
+               shape=(12, 12), equations=["wgx:eq22", "wgx:eq35"]),
+        Kernel("linearisation_matrix",
+               "Jacobian of the equations of motion (16), d(B grad H)/dz at z_e, Omega free.\n"
+               "Equals system_matrix on the equilibrium manifold (Omega^2 = Omega_e^2).",
+               free_args, [(f"J{i}{j}", J[i, j], "d(zdot)/dz at z_e") for i in range(12) for j in range(12)],
+               shape=(12, 12), equations=["wgx:eq16"]),
     ]

@@ -108,3 +108,17 @@ def char_coefficients():
         "B4": sp.factor(lead_B * c_out[2]), "B2": sp.factor(lead_B * c_out[4]),
         "B0": sp.factor(lead_B * c_out[6]),
     }
+
+
+def potential_second_derivatives(at_equilibrium=False):
+    """(d2V/dgamma dR, d2V/dR^2) of the derived V: entry (i, j) = d^2V/dR_i dgamma_j and
+    d^2V/dR_i dR_j (the layout of the (R, gamma) and (R, R) blocks of Eq. 26)."""
+    from .model import potential
+    from .symbols import R, gamma
+    V = potential()
+    mixed = sp.Matrix(3, 3, lambda i, j: sp.diff(V, R[i], gamma[j]))
+    rr = sp.hessian(V, list(R))
+    if at_equilibrium:
+        pt = equilibrium_point()
+        mixed, rr = mixed.subs(pt).applyfunc(sp.simplify), rr.subs(pt).applyfunc(sp.simplify)
+    return mixed, rr

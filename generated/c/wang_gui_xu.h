@@ -140,6 +140,40 @@ int wgx_lagrange_region(double sigma_x, double sigma_y);
  */
 int wgx_debra_delp_region(double sigma_x, double sigma_y);
 
+/*
+ * wgx_system_matrix: Linear system matrix D(z_e) = B(z_e) Hess F(z_e), Eq. (35), Omega free; state order
+ * z = (Pi, gamma, R, P) of Eq. (9).  For eigenvalue cross-checks and benchmarks.
+ *
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
+ *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
+ *   Re: orbit radius of the relative equilibrium [m]
+ *   eps: J2 * a_E^2 [m^2] (either sign)
+ *   m: mass of the rigid body [kg]
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   out[144]: D(z_e), row-major 12x12
+ * Implements: wgx:eq22, wgx:eq35.  Operation count (after CSE): 72.
+ */
+void wgx_system_matrix(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144]);
+
+/*
+ * wgx_linearisation_matrix: Jacobian of the equations of motion (16), d(B grad H)/dz at z_e, Omega free.
+ * Equals system_matrix on the equilibrium manifold (Omega^2 = Omega_e^2).
+ *
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
+ *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
+ *   Re: orbit radius of the relative equilibrium [m]
+ *   eps: J2 * a_E^2 [m^2] (either sign)
+ *   m: mass of the rigid body [kg]
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   out[144]: d(zdot)/dz at z_e, row-major 12x12
+ * Implements: wgx:eq16.  Operation count (after CSE): 83.
+ */
+void wgx_linearisation_matrix(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144]);
+
 #ifdef __cplusplus
 }
 #endif

@@ -11,7 +11,7 @@ numpy.asarray(..., dtype=float)); it performs no input validation (see runtime/ 
 """
 import numpy as np
 
-__all__ = ["omega_e_squared", "char_coeffs", "equilibrium_char_coeffs", "linearly_stable", "stable_from_coeffs", "classical_stable", "lagrange_region", "debra_delp_region"]
+__all__ = ["omega_e_squared", "char_coeffs", "equilibrium_char_coeffs", "linearly_stable", "stable_from_coeffs", "classical_stable", "lagrange_region", "debra_delp_region", "system_matrix", "linearisation_matrix"]
 
 
 def omega_e_squared(mu, Re, eps, m, Ixx, Iyy, Izz):
@@ -406,3 +406,105 @@ def debra_delp_region(sigma_x, sigma_y):
     t0 = sigma_x*sigma_y
     t1 = (sigma_y*sigma_y)
     return np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.greater_equal((sigma_x*sigma_x)*t1 + 6.0*sigma_x*t1 + 6.0*sigma_y - 14.0*t0 + 9.0*t1 + 1.0, 0.0), np.greater(4.0*t0, 0.0)), np.greater(-sigma_x + sigma_y, 0.0)), np.greater(3.0*sigma_y + t0 + 1.0, 0.0)), np.less(sigma_x, 0.0))
+
+def system_matrix(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
+    """Linear system matrix D(z_e) = B(z_e) Hess F(z_e), Eq. (35), Omega free; state order
+    z = (Pi, gamma, R, P) of Eq. (9).  For eigenvalue cross-checks and benchmarks.
+
+    Parameters
+    ----------
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
+    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
+    Re : orbit radius of the relative equilibrium [m]
+    eps : J2 * a_E^2 [m^2] (either sign)
+    m : mass of the rigid body [kg]
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+
+    Returns
+    -------
+    ndarray of shape (...,) + (12, 12): D(z_e)
+
+    Implements wgx:eq22, wgx:eq35.  Operation count (after CSE): 72.
+    """
+    mu = np.asarray(mu, dtype=float)
+    Omega = np.asarray(Omega, dtype=float)
+    Re = np.asarray(Re, dtype=float)
+    eps = np.asarray(eps, dtype=float)
+    m = np.asarray(m, dtype=float)
+    Ixx = np.asarray(Ixx, dtype=float)
+    Iyy = np.asarray(Iyy, dtype=float)
+    Izz = np.asarray(Izz, dtype=float)
+    t0 = 1.0/(Iyy)
+    t1 = -Izz
+    t2 = 1.0/(Ixx)
+    t3 = Omega*t2
+    t4 = 1.0/(Re*Re*Re*Re)
+    t5 = 3.0*eps
+    t6 = mu*t5
+    t7 = (Re*Re*Re*Re*Re)
+    t8 = (Omega*Omega)*t7
+    t9 = 3.0*Iyy
+    t10 = (Re*Re)*m
+    t11 = -12.0*Ixx + 2.0*t10
+    t12 = (1.0/2.0)*mu
+    t13 = t12*(9.0*Izz + 9.0*eps*m + t11 + t9)
+    t14 = 3.0*Izz + m*t5
+    t15 = t12*(9.0*Iyy + t11 + t14)
+    t16 = -Omega
+    t17 = 1.0/(m)
+    t18 = Re/Izz
+    t19 = 1.0/(t7)
+    entries = np.broadcast_arrays(0.0, Omega*t0*(Iyy + t1), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -t3*(Ixx + t1), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t4*(m*(t6 + t8) - t13), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -t4*(m*t8 - t15), 0.0, 0.0, 0.0, 0.0, 0.0, -t0, 0.0, 0.0, Omega, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t2, 0.0, 0.0, t16, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, Omega, 0.0, t17, 0.0, 0.0, 0.0, 0.0, -t18, 0.0, 0.0, 0.0, t16, 0.0, 0.0, 0.0, t17, 0.0, 0.0, Re*t0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t17, 0.0, 0.0, Omega*m*t18, 0.0, 0.0, 0.0, 2.0*mu*t19*(-6.0*Ixx + t10 + t14 + t9), 0.0, 0.0, 0.0, Omega, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -t15*t19, 0.0, t16, 0.0, 0.0, -Re*m*t3, 0.0, 0.0, -m*t4*t6, 0.0, 0.0, 0.0, 0.0, -t13*t19, 0.0, 0.0, 0.0, mu, Omega, Re, eps, m, Ixx, Iyy, Izz)
+    return np.stack(entries[:144], axis=-1).reshape(entries[0].shape + (12, 12))
+
+def linearisation_matrix(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
+    """Jacobian of the equations of motion (16), d(B grad H)/dz at z_e, Omega free.
+    Equals system_matrix on the equilibrium manifold (Omega^2 = Omega_e^2).
+
+    Parameters
+    ----------
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
+    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
+    Re : orbit radius of the relative equilibrium [m]
+    eps : J2 * a_E^2 [m^2] (either sign)
+    m : mass of the rigid body [kg]
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+
+    Returns
+    -------
+    ndarray of shape (...,) + (12, 12): d(zdot)/dz at z_e
+
+    Implements wgx:eq16.  Operation count (after CSE): 83.
+    """
+    mu = np.asarray(mu, dtype=float)
+    Omega = np.asarray(Omega, dtype=float)
+    Re = np.asarray(Re, dtype=float)
+    eps = np.asarray(eps, dtype=float)
+    m = np.asarray(m, dtype=float)
+    Ixx = np.asarray(Ixx, dtype=float)
+    Iyy = np.asarray(Iyy, dtype=float)
+    Izz = np.asarray(Izz, dtype=float)
+    t0 = 1.0/(Iyy)
+    t1 = 1.0/(Ixx)
+    t2 = -Ixx + Iyy + Izz
+    t3 = 1.0/(Re*Re)
+    t4 = 6.0*t3
+    t5 = t2*t4
+    t6 = Ixx + Iyy - Izz
+    t7 = (1.0/4.0)*mu*t3
+    t8 = Ixx - Iyy + Izz
+    t9 = -Omega
+    t10 = 1.0/(m)
+    t11 = Re/Izz
+    t12 = Omega*m
+    t13 = eps*m
+    t14 = 3.0*t3
+    t15 = mu/(Re*Re*Re)
+    t16 = t13*t3
+    t17 = m + t14*t2
+    entries = np.broadcast_arrays(0.0, Omega*(-Izz*t0 + 1.0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, Omega*(Izz*t1 - 1.0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t7*(6.0*t3*t6 - t5), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t7*(-t4*t8 + t5), 0.0, 0.0, 0.0, 0.0, 0.0, -t0, 0.0, 0.0, Omega, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t1, 0.0, 0.0, t9, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, Omega, 0.0, t10, 0.0, 0.0, 0.0, 0.0, -t11, 0.0, 0.0, 0.0, t9, 0.0, 0.0, 0.0, t10, 0.0, 0.0, Re*t0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t10, 0.0, 0.0, t11*t12, 0.0, 0.0, 0.0, t15*(2.0*m + t13*t4 - t14*t6 - t14*t8 + t5), 0.0, 0.0, 0.0, Omega, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, t15*(-3.0/2.0*t16 - t17 + (3.0/4.0)*t3*t6 + (9.0/4.0)*t3*t8), 0.0, t9, 0.0, 0.0, -Re*t1*t12, 0.0, 0.0, -3.0*mu*t13/(Re*Re*Re*Re), 0.0, 0.0, 0.0, 0.0, t15*(-9.0/2.0*t16 - t17 + (9.0/4.0)*t3*t6 + (3.0/4.0)*t3*t8), 0.0, 0.0, 0.0, mu, Omega, Re, eps, m, Ixx, Iyy, Izz)
+    return np.stack(entries[:144], axis=-1).reshape(entries[0].shape + (12, 12))

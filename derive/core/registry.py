@@ -1,0 +1,208 @@
+"""Formula registry: derived vs printed, with a verdict that `make test` re-proves.
+
+An Entry holds one equation of a paper: the derived SymPy object (never built from the
+print), the printed transcription, the conditions of the comparison, and a verdict:
+  match    derived == printed (symbolically, and numerically at sample points);
+  erratum  derived != printed; `explanation` says why, `witness` is a point where they differ
+           (with both values), and `corrected` (the printed form with the documented repair)
+           must equal the derivation.
+Objects compared are scalars, matrices, or lists of relationals ("relations": conditions of
+the form  expr > 0 / expr >= 0, compared up to a positive factor).
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import random
+from typing import Any, Callable, Optional
+
+import mpmath
+import sympy as sp
+
+MATCH, ERRATUM = "match", "erratum"
+
+
+@dataclasses.dataclass
+class Entry:
+    id: str                           # "wgx:eq17"
+    title: str
+    derived: Any
+    printed: Any                      # None when the equation is lost from the text
+    assumptions: str = "identity in all symbols"
+    verdict: str = MATCH
+    explanation: str = ""             # erratum: one paragraph (cause and evidence)
+    category: str = ""                # erratum: OCR | typo | lost | convention | genuine
+    corrected: Any = None             # erratum: printed form with the documented repair
+    kind: str = "expr"                # "expr" | "relations" | "region" (sampled conjunction)
+    domain: Optional[dict] = None     # symbol -> (lo, hi) for numeric sampling
+    transform: Optional[Callable] = None   # applied to each side before comparing
+    witness: Optional[dict] = None    # filled by `check`
+    details: str = ""                 # extra markdown for the report (e.g. term tables)
+
+
+# ------------------------------------------------------------------------- comparison
+
+def _as_list(obj):
+    if isinstance(obj, sp.MatrixBase):
+        return list(obj)
+    if isinstance(obj, (list, tuple)):
+        out = []
+        for o in obj:
+            out.extend(_as_list(o))
+        return out
+    return [sp.sympify(obj)]
+
+
+def _prepare(entry, obj):
+    obj = entry.transform(obj) if entry.transform else obj
+    return _as_list(obj)
+
+
+def is_zero(expr):
+    """Symbolic zero test: cheap normal forms first, simplify last."""
+    if expr == 0:
+        return True
+    e = sp.expand(sp.together(expr))
+    if e == 0:
+        return True
+    return sp.simplify(e) == 0
+
+
+def _normalise_relation(rel):
+    """rel -> (expr, strict) meaning expr > 0 (strict) or expr >= 0."""
+    if isinstance(rel, (sp.StrictGreaterThan, sp.GreaterThan)):
+        e = rel.lhs - rel.rhs
+    elif isinstance(rel, (sp.StrictLessThan, sp.LessThan)):
+        e = rel.rhs - rel.lhs
+    else:
+        raise TypeError(f"not a relation: {rel!r}")
+    return e, isinstance(rel, (sp.StrictGreaterThan, sp.StrictLessThan))
+
+
+def relations_equivalent(a, b):
+    """True if each relation of a equals the one of b up to a positive factor."""
+    if len(a) != len(b):
+        return False
+    for ra, rb in zip(a, b):
+        ea, sa = _normalise_relation(ra)
+        eb, sb = _normalise_relation(rb)
+        if sa != sb:
+            return False
+        ratio = sp.factor(sp.together(ea / eb))
+        if not (ratio.is_positive or (ratio.is_number and ratio > 0)):
+            return False
+    return True
+
+
+def _conjunction(values):
+    """Three-valued AND: False if any False, else 'not real' if any is undefined, else True."""
+    if any(v is False for v in values):
+        return False
+    return "not real" if any(v == "not real" for v in values) else True
+
+
+REGION_SAMPLES = 400
+
+
+def symbolically_equal(entry, other):
+    if entry.kind == "region":      # regions: equal conjunction at every sample point
+        d, o = _prepare(entry, entry.derived), _prepare(entry, other)
+        syms = set().union(*[x.free_symbols for x in d + o])
+        return all(_conjunction(_evaluate(d, p, "relations")) == _conjunction(_evaluate(o, p, "relations"))
+                   for p in sample_points(entry, REGION_SAMPLES, syms))
+    if entry.kind == "relations":
+        return relations_equivalent(_prepare(entry, entry.derived), _prepare(entry, other))
+    d, o = _prepare(entry, entry.derived), _prepare(entry, other)
+    return len(d) == len(o) and all(is_zero(x - y) for x, y in zip(d, o))
+
+
+def sample_points(entry, n, symbols):
+    """Deterministic sample points (seeded by the entry id) as {symbol: mpf}."""
+    rng = random.Random(int(hashlib.sha256(entry.id.encode()).hexdigest()[:12], 16))
+    dom = entry.domain or {}
+    pts = []
+    for _ in range(n):
+        p = {}
+        for s in sorted(symbols, key=str):
+            lo, hi = dom.get(s, (-2, 2) if not s.is_positive else (0.5, 2))
+            lo, hi = sp.Rational(str(lo)), sp.Rational(str(hi))     # exact: no 15-digit Floats
+            p[s] = sp.Rational(rng.randint(0, 10 ** 6), 10 ** 6) * (hi - lo) + lo
+        pts.append(p)
+    return pts
+
+
+def _evaluate(obj_list, point, kind):
+    with mpmath.workdps(40):
+        out = []
+        for o in obj_list:
+            if kind == "relations":
+                e, strict = _normalise_relation(o)
+                v = sp.N(e.xreplace(point), 40)
+                if not v.is_real:
+                    out.append("not real")
+                else:
+                    out.append(bool(v > 0) if strict else bool(v >= 0))
+            else:
+                out.append(sp.N(o.xreplace(point), 40))
+        return out
+
+
+def numeric_difference(entry, other, n=8):
+    """Largest relative difference (expr) or number of disagreeing points (relations)."""
+    if entry.kind == "region":
+        return 0 if symbolically_equal(entry, other) else 1
+    d, o = _prepare(entry, entry.derived), _prepare(entry, other)
+    syms = set().union(*[x.free_symbols for x in d + o])
+    worst = 0
+    for p in sample_points(entry, n, syms):
+        vd, vo = _evaluate(d, p, entry.kind), _evaluate(o, p, entry.kind)
+        if entry.kind == "relations":
+            worst += int(any(a != b for a, b in zip(vd, vo)))
+        else:
+            for a, b in zip(vd, vo):
+                scale = max(abs(a), abs(b), sp.Float(1e-30))
+                worst = max(worst, float(abs(a - b) / scale))
+    return worst
+
+
+def find_witness(entry, n=50):
+    """A sample point where derived and printed differ, with both values."""
+    d, o = _prepare(entry, entry.derived), _prepare(entry, entry.printed)
+    syms = sorted(set().union(*[x.free_symbols for x in d + o]), key=str)
+    for p in sample_points(entry, n, syms):
+        if entry.kind == "region":
+            vd = [_conjunction(_evaluate(d, p, "relations"))]
+            vo = [_conjunction(_evaluate(o, p, "relations"))]
+            if vd != vo:
+                return {"point": {str(s): str(p[s]) for s in syms}, "component": 0,
+                        "printed": str(vo[0]), "derived": str(vd[0])}
+            continue
+        vd, vo = _evaluate(d, p, entry.kind), _evaluate(o, p, entry.kind)
+        for k, (a, b) in enumerate(zip(vd, vo)):
+            differs = (a != b) if entry.kind == "relations" else abs(a - b) > 1e-20 * max(abs(a), abs(b), 1)
+            if differs:
+                fmt = (lambda v: str(v)) if entry.kind == "relations" else (lambda v: sp.sstr(sp.N(v, 12)))
+                return {"point": {str(s): str(p[s]) for s in syms}, "component": k,
+                        "printed": fmt(b), "derived": fmt(a)}
+    return None
+
+
+def check(entry):
+    """Prove the verdict; raise AssertionError with a message if it does not hold."""
+    if entry.verdict == MATCH:
+        assert symbolically_equal(entry, entry.printed), f"{entry.id}: printed != derived"
+        assert numeric_difference(entry, entry.printed) < 1e-25, f"{entry.id}: numeric mismatch"
+    elif entry.verdict == ERRATUM:
+        assert entry.explanation, f"{entry.id}: erratum without explanation"
+        if entry.printed is not None:
+            assert not symbolically_equal(entry, entry.printed), f"{entry.id}: erratum but printed == derived"
+            entry.witness = find_witness(entry)
+            assert entry.witness is not None, f"{entry.id}: no numeric witness found"
+        else:
+            entry.witness = {"point": {}, "component": 0, "printed": "(missing from the text)",
+                             "derived": sp.sstr(entry.derived)}
+        if entry.corrected is not None:
+            assert symbolically_equal(entry, entry.corrected), f"{entry.id}: corrected != derived"
+    else:
+        raise ValueError(f"{entry.id}: unknown verdict {entry.verdict}")
+    return entry
