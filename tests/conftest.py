@@ -1,0 +1,30 @@
+"""Shared fixtures: the repository root on sys.path, the generated WGX module, the C library."""
+import pathlib
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+
+@pytest.fixture(scope="session")
+def wgx_py():
+    from runtime.loader import load_python
+    return load_python("wang_gui_xu")
+
+
+@pytest.fixture(scope="session")
+def wgx_c():
+    from runtime.loader import load_c
+    return load_c("wang_gui_xu")
+
+
+@pytest.fixture(scope="session")
+def wgx_entries():
+    """The WGX registry entries, built and checked once per session (the check is in `entries`)."""
+    from derive.core.build import Progress
+    from derive.wgx import comparisons
+    entries, _ = comparisons.entries(Progress(quiet=True))
+    return {e.id: e for e in entries}
