@@ -10,7 +10,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.requirements-installed
 
-.PHONY: derive derive-force test figures bench clean venv
+.PHONY: derive derive-force test figures bench accuracy clean venv
 
 venv: $(STAMP)
 
@@ -37,3 +37,6 @@ bench: $(STAMP)
 clean:
 	rm -rf build .pytest_cache
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +
+
+accuracy: $(STAMP)
+	$(PY) tests/measure_wgx_accuracy.py
