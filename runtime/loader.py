@@ -37,7 +37,7 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 
 #: Compile flags.  -ffp-contract=off forbids fused multiply-add contraction (clang's default
 #: is "on", and aarch64 has FMA), so that the C and numpy kernels round identically.
-CFLAGS = ("-O2", "-std=c99", "-fPIC", "-shared", "-ffp-contract=off")
+CFLAGS = ("-O3", "-std=c99", "-fPIC", "-shared", "-ffp-contract=off", "-fopenmp-simd", "-DWGX_SIMD")
 LDLIBS = ("-lm",)
 
 
@@ -169,7 +169,7 @@ def load_c(name: str = "wang_gui_xu", *, generated_dir=None, build_dir=None,
            verbose: bool = False) -> CKernels:
     """Compile ``generated/c/<name>.c`` (if not cached) and return a ``CKernels`` object.
 
-    Compiler: $CC or ``cc``; flags ``-O2 -std=c99 -fPIC -shared -ffp-contract=off ... -lm``.
+    Compiler: $CC or ``cc``; flags ``-O3 -std=c99 -fPIC -shared -ffp-contract=off ... -lm``.
     The shared object goes to ``build/c/<name>-<sha256[:16]>.so`` where the hash covers the
     .c and .h contents and the compile command; it is written to a temporary file in the
     same directory and atomically renamed, so concurrent builds are safe.  Raises

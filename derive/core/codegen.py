@@ -50,7 +50,15 @@ class _KernelPrinterMixin:
 
 
 class CPrinter(_KernelPrinterMixin, C99CodePrinter):
+    """C99 printer.  Boolean AND/OR of relationals are printed as the bitwise & | of the 0/1
+    comparison results: no short-circuit branches, so batch loops can be vectorised."""
     _sqrt_name = "sqrt"
+
+    def _print_And(self, expr):
+        return " & ".join(f"({self._print(a)})" for a in sorted(expr.args, key=sp.default_sort_key))
+
+    def _print_Or(self, expr):
+        return " | ".join(f"({self._print(a)})" for a in sorted(expr.args, key=sp.default_sort_key))
 
     def _print_Integer(self, expr):
         return f"{int(expr)}.0"

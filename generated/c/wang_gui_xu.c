@@ -12,7 +12,7 @@
 #include "wang_gui_xu.h"
 
 /* wgx:eq17; 17 operations. See wang_gui_xu.h. */
-double wgx_omega_e_squared(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
+static inline double wgx_omega_e_squared_impl(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
 {
     const double n2 = mu/(Re*Re*Re);
     const double L2inv = 1.0/((Re*Re)*m);
@@ -20,8 +20,13 @@ double wgx_omega_e_squared(double mu, double Re, double eps, double m, double Ix
     return (1.0/2.0)*n2*(3.0*L2inv*(-2.0*Ixx + Iyy + Izz) + 3.0*e + 2.0);
 }
 
+double wgx_omega_e_squared(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
+{
+    return wgx_omega_e_squared_impl(mu, Re, eps, m, Ixx, Iyy, Izz);
+}
+
 /* wgx:A.1, wgx:A.2, wgx:A.3, wgx:A.4, wgx:A.5; 280 operations. See wang_gui_xu.h. */
-void wgx_char_coeffs(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])
+static inline void wgx_char_coeffs_impl(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])
 {
     const double t0 = (Izz*Izz);
     const double t1 = 9.0*mu;
@@ -107,8 +112,13 @@ void wgx_char_coeffs(double mu, double Omega, double Re, double eps, double m, d
     out[4] = -t76*t8*(Iyy - Izz)*(-Ixx*t52 + Iyy*t71 - 14.0*mu*t62 + t19*t59 - t3*t66 + t3*t72 - t40*t68 - t43*t60 + t5*t59 + t50 + t51 - t56 + t58 + t67 + t69 + t70 - t74 + t75);  /* B0 */
 }
 
+void wgx_char_coeffs(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])
+{
+    wgx_char_coeffs_impl(mu, Omega, Re, eps, m, Ixx, Iyy, Izz, out);
+}
+
 /* wgx:A.1-A.5, wgx:eq17, wgx:eq38; 210 operations. See wang_gui_xu.h. */
-void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])
+static inline void wgx_equilibrium_char_coeffs_impl(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])
 {
     const double n2 = mu/(Re*Re*Re);
     const double L2inv = 1.0/((Re*Re)*m);
@@ -148,8 +158,13 @@ void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, dou
     out[4] = (1.0/8.0)*(L2inv*L2inv)*(n2*n2*n2)*t18*(Ixx + t24)*(Iyy + t24)*(3.0*L2inv*(-2.0*Ixx + Iyy + Izz) + t10 + 2.0)*(-18.0*ix*(5.0*e - 4.0*ix + t3 + t8 + 4.0) + t1*(t15 + 14.0) + t10*(9.0*e + t21 + t23 + 26.0) + t3*(12.0*iz + t3 + 10.0) + 16.0);  /* B0 */
 }
 
+void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])
+{
+    wgx_equilibrium_char_coeffs_impl(mu, Re, eps, m, Ixx, Iyy, Izz, out);
+}
+
 /* wgx:eq39, wgx:eq40, wgx:eq17; 268 operations. See wang_gui_xu.h. */
-int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
+static inline int wgx_linearly_stable_impl(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
 {
     (void)mu;  /* the result does not depend on it (kept for a uniform interface) */
     const double L2inv = 1.0/((Re*Re)*m);
@@ -204,19 +219,28 @@ int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, 
     const double t44 = 1.0/(iy*iy);
     const double t45 = -ix*t16 + t19;
     const double t46 = ix*(-t1*t40 + t41) + 2.0*t17*t33 - t34*t35 - t37*t38;
-    return (t0*((1.0/4.0)*t0*(t6*t6) - 6.0*t10) >= 0.0 && (1.0/64.0)*t43*t44*(-27.0*(L2inv*L2inv*L2inv*L2inv)*(t26*t26)*(t27*t27)*(t30*t30)*(t42*t42) - 4.0*t20*(t46*t46*t46) + 4.0*t24*t26*t27*t30*t42*t43*t44*(t45*t45*t45) - 18.0*t31*t42*t45*t46 + t43*t44*(t45*t45)*(t46*t46)) >= 0.0 && (3.0/2.0)*t0*t10 > 0.0 && -1.0/2.0*t0*t6 > 0.0 && -1.0/2.0*t20*(-ix*t16 + t19) > 0.0 && (1.0/4.0)*t20*(ix*(-t1*t40 + t41) + 2.0*t17*t33 - t34*t35 - t37*t38) > 0.0 && (1.0/8.0)*t31*(t21*t22 + t23) > 0.0) ? 1 : 0;
+    return (t0*((1.0/4.0)*t0*(t6*t6) - 6.0*t10) >= 0.0) & ((1.0/64.0)*t43*t44*(-27.0*(L2inv*L2inv*L2inv*L2inv)*(t26*t26)*(t27*t27)*(t30*t30)*(t42*t42) - 4.0*t20*(t46*t46*t46) + 4.0*t24*t26*t27*t30*t42*t43*t44*(t45*t45*t45) - 18.0*t31*t42*t45*t46 + t43*t44*(t45*t45)*(t46*t46)) >= 0.0) & ((3.0/2.0)*t0*t10 > 0.0) & (-1.0/2.0*t0*t6 > 0.0) & (-1.0/2.0*t20*(-ix*t16 + t19) > 0.0) & ((1.0/4.0)*t20*(ix*(-t1*t40 + t41) + 2.0*t17*t33 - t34*t35 - t37*t38) > 0.0) & ((1.0/8.0)*t31*(t21*t22 + t23) > 0.0);
 }
 
-void wgx_linearly_stable_n(long n, const double *mu, const double *Re, const double *eps, const double *m, const double *Ixx, const double *Iyy, const double *Izz, int *out)
+int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
+{
+    return wgx_linearly_stable_impl(mu, Re, eps, m, Ixx, Iyy, Izz);
+}
+
+void wgx_linearly_stable_n(long n, const double *restrict mu, const double *restrict Re, const double *restrict eps, const double *restrict m, const double *restrict Ixx, const double *restrict Iyy, const double *restrict Izz, int *restrict out)
 {
     long i;
+    /* Build with -fopenmp-simd -DWGX_SIMD to let the compiler vectorise this loop. */
+#if defined(WGX_SIMD)
+    _Pragma("omp simd")
+#endif
     for (i = 0; i < n; ++i) {
-        out[i] = wgx_linearly_stable(mu[i], Re[i], eps[i], m[i], Ixx[i], Iyy[i], Izz[i]);
+        out[i] = wgx_linearly_stable_impl(mu[i], Re[i], eps[i], m[i], Ixx[i], Iyy[i], Izz[i]);
     }
 }
 
 /* wgx:eq39, wgx:eq40; 60 operations. See wang_gui_xu.h. */
-int wgx_stable_from_coeffs(double m, double Ixx, double Iyy, double Izz, double A2, double A0, double B4, double B2, double B0)
+static inline int wgx_stable_from_coeffs_impl(double m, double Ixx, double Iyy, double Izz, double A2, double A0, double B4, double B2, double B0)
 {
     const double t0 = 1.0/(Izz);
     const double t1 = 1.0/(m*m);
@@ -228,35 +252,55 @@ int wgx_stable_from_coeffs(double m, double Ixx, double Iyy, double Izz, double 
     const double t7 = 1.0/(Ixx*Ixx);
     const double t8 = 1.0/(Iyy*Iyy);
     const double t9 = t1*t7*t8;
-    return (t2*(-4.0*A0 + (A2*A2)*t0*t1) >= 0.0 && t9*(-27.0*(B0*B0) + 18.0*B0*B2*B4*t3*t4*t5 - 4.0*B0*(B4*B4*B4)*t9 - 4.0*(B2*B2*B2)*t6 + (B2*B2)*(B4*B4)*t1*t7*t8) >= 0.0 && A0*t2 > 0.0 && A2*t2 > 0.0 && B0*t6 > 0.0 && B2*t6 > 0.0 && B4*t6 > 0.0) ? 1 : 0;
+    return (t2*(-4.0*A0 + (A2*A2)*t0*t1) >= 0.0) & (t9*(-27.0*(B0*B0) + 18.0*B0*B2*B4*t3*t4*t5 - 4.0*B0*(B4*B4*B4)*t9 - 4.0*(B2*B2*B2)*t6 + (B2*B2)*(B4*B4)*t1*t7*t8) >= 0.0) & (A0*t2 > 0.0) & (A2*t2 > 0.0) & (B0*t6 > 0.0) & (B2*t6 > 0.0) & (B4*t6 > 0.0);
+}
+
+int wgx_stable_from_coeffs(double m, double Ixx, double Iyy, double Izz, double A2, double A0, double B4, double B2, double B0)
+{
+    return wgx_stable_from_coeffs_impl(m, Ixx, Iyy, Izz, A2, A0, B4, B2, B0);
 }
 
 /* wgx:eq45; 24 operations. See wang_gui_xu.h. */
+static inline int wgx_classical_stable_impl(double sigma_x, double sigma_y)
+{
+    const double t0 = sigma_x*sigma_y;
+    const double t1 = (sigma_y*sigma_y);
+    return ((sigma_x*sigma_x)*t1 + 6.0*sigma_x*t1 + 6.0*sigma_y - 14.0*t0 + 9.0*t1 + 1.0 >= 0.0) & (4.0*t0 > 0.0) & (-sigma_x + sigma_y > 0.0) & (3.0*sigma_y + t0 + 1.0 > 0.0);
+}
+
 int wgx_classical_stable(double sigma_x, double sigma_y)
 {
-    const double t0 = sigma_x*sigma_y;
-    const double t1 = (sigma_y*sigma_y);
-    return ((sigma_x*sigma_x)*t1 + 6.0*sigma_x*t1 + 6.0*sigma_y - 14.0*t0 + 9.0*t1 + 1.0 >= 0.0 && 4.0*t0 > 0.0 && -sigma_x + sigma_y > 0.0 && 3.0*sigma_y + t0 + 1.0 > 0.0) ? 1 : 0;
+    return wgx_classical_stable_impl(sigma_x, sigma_y);
 }
 
 /* wgx:eq45; 25 operations. See wang_gui_xu.h. */
+static inline int wgx_lagrange_region_impl(double sigma_x, double sigma_y)
+{
+    const double t0 = sigma_x*sigma_y;
+    const double t1 = (sigma_y*sigma_y);
+    return ((sigma_x*sigma_x)*t1 + 6.0*sigma_x*t1 + 6.0*sigma_y - 14.0*t0 + 9.0*t1 + 1.0 >= 0.0) & (sigma_x > 0.0) & (4.0*t0 > 0.0) & (-sigma_x + sigma_y > 0.0) & (3.0*sigma_y + t0 + 1.0 > 0.0);
+}
+
 int wgx_lagrange_region(double sigma_x, double sigma_y)
 {
-    const double t0 = sigma_x*sigma_y;
-    const double t1 = (sigma_y*sigma_y);
-    return ((sigma_x*sigma_x)*t1 + 6.0*sigma_x*t1 + 6.0*sigma_y - 14.0*t0 + 9.0*t1 + 1.0 >= 0.0 && sigma_x > 0.0 && 4.0*t0 > 0.0 && -sigma_x + sigma_y > 0.0 && 3.0*sigma_y + t0 + 1.0 > 0.0) ? 1 : 0;
+    return wgx_lagrange_region_impl(sigma_x, sigma_y);
 }
 
 /* wgx:eq45; 25 operations. See wang_gui_xu.h. */
-int wgx_debra_delp_region(double sigma_x, double sigma_y)
+static inline int wgx_debra_delp_region_impl(double sigma_x, double sigma_y)
 {
     const double t0 = sigma_x*sigma_y;
     const double t1 = (sigma_y*sigma_y);
-    return ((sigma_x*sigma_x)*t1 + 6.0*sigma_x*t1 + 6.0*sigma_y - 14.0*t0 + 9.0*t1 + 1.0 >= 0.0 && 4.0*t0 > 0.0 && -sigma_x + sigma_y > 0.0 && 3.0*sigma_y + t0 + 1.0 > 0.0 && sigma_x < 0.0) ? 1 : 0;
+    return ((sigma_x*sigma_x)*t1 + 6.0*sigma_x*t1 + 6.0*sigma_y - 14.0*t0 + 9.0*t1 + 1.0 >= 0.0) & (4.0*t0 > 0.0) & (-sigma_x + sigma_y > 0.0) & (3.0*sigma_y + t0 + 1.0 > 0.0) & (sigma_x < 0.0);
+}
+
+int wgx_debra_delp_region(double sigma_x, double sigma_y)
+{
+    return wgx_debra_delp_region_impl(sigma_x, sigma_y);
 }
 
 /* wgx:eq22, wgx:eq35; 72 operations. See wang_gui_xu.h. */
-void wgx_system_matrix(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144])
+static inline void wgx_system_matrix_impl(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144])
 {
     const double t0 = 1.0/(Iyy);
     const double t1 = -Izz;
@@ -424,8 +468,13 @@ void wgx_system_matrix(double mu, double Omega, double Re, double eps, double m,
     out[143] = 0.0;  /* D1111 */
 }
 
+void wgx_system_matrix(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144])
+{
+    wgx_system_matrix_impl(mu, Omega, Re, eps, m, Ixx, Iyy, Izz, out);
+}
+
 /* wgx:eq16; 83 operations. See wang_gui_xu.h. */
-void wgx_linearisation_matrix(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144])
+static inline void wgx_linearisation_matrix_impl(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144])
 {
     const double t0 = 1.0/(Iyy);
     const double t1 = 1.0/(Ixx);
@@ -589,4 +638,9 @@ void wgx_linearisation_matrix(double mu, double Omega, double Re, double eps, do
     out[141] = 0.0;  /* J119 */
     out[142] = 0.0;  /* J1110 */
     out[143] = 0.0;  /* J1111 */
+}
+
+void wgx_linearisation_matrix(double mu, double Omega, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[144])
+{
+    wgx_linearisation_matrix_impl(mu, Omega, Re, eps, m, Ixx, Iyy, Izz, out);
 }

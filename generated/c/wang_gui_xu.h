@@ -90,7 +90,7 @@ void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, dou
  */
 int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz);
 /* wgx_linearly_stable_n: wgx_linearly_stable applied elementwise to n points (arrays of length n). */
-void wgx_linearly_stable_n(long n, const double *mu, const double *Re, const double *eps, const double *m, const double *Ixx, const double *Iyy, const double *Izz, int *out);
+void wgx_linearly_stable_n(long n, const double *restrict mu, const double *restrict Re, const double *restrict eps, const double *restrict m, const double *restrict Ixx, const double *restrict Iyy, const double *restrict Izz, int *out);
 
 /*
  * wgx_stable_from_coeffs: Criterion (39)-(40) evaluated on given coefficients A2..B0 (e.g. from char_coeffs).
