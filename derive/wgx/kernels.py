@@ -15,9 +15,8 @@ import sympy as sp
 from ..core.codegen import Arg, Kernel
 from . import nondimensional as ND
 from .linear import char_coefficients, direct_linearisation, system_matrix
-from .stability import real_negative_roots_conditions, x
-from .equilibria import omega_e_squared
-from .symbols import Ixx, Iyy, Izz, Omega, Re, eps, m, mu
+from .stability import real_negative_roots_conditions
+from .symbols import Ixx, Iyy, Izz, Re, eps, m, mu
 from . import classical
 
 ARG_DOCS = {

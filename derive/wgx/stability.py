@@ -16,7 +16,6 @@ import sympy as sp
 from .symbols import Ixx, Iyy, Izz
 
 x = sp.Symbol("x")      # x = s^2 / n^2 where used nondimensionally
-sigma_x, sigma_y = sp.symbols("sigma_x sigma_y", real=True)
 
 
 def real_negative_roots_conditions(coeffs):
