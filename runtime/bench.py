@@ -258,10 +258,10 @@ def run(n, n_eig, repeat, seed=0, tol=1e-8, block=16384, derive=True, quick=Fals
         s, stable_c = best_time(lambda: ck.linearly_stable_n(*args), repeat)
         t["c_batch"] = s / N * 1e9
         import ctypes
-        dp, ip = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int)
-        raw_out = np.zeros(N, dtype=np.intc)
+        dp = ctypes.POINTER(ctypes.c_double)
+        raw_out = np.zeros(N, dtype=np.float64)        # the kernel writes a 1.0/0.0 mask
         ptrs = [a.ctypes.data_as(dp) for a in args]
-        optr = raw_out.ctypes.data_as(ip)
+        optr = raw_out.ctypes.data_as(dp)
         raw = ck._f["linearly_stable_n"]
         s, _ = best_time(lambda: raw(N, *ptrs, optr), repeat)
         t["c_raw_ctypes"] = s / N * 1e9

@@ -20,6 +20,7 @@ The C object's scalar methods take Python floats; ``linearly_stable_n`` takes ar
 from __future__ import annotations
 
 import ctypes
+import functools
 import hashlib
 import importlib.util
 import os
@@ -39,6 +40,25 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 #: is "on", and aarch64 has FMA), so that the C and numpy kernels round identically.
 CFLAGS = ("-O3", "-std=c99", "-fPIC", "-shared", "-ffp-contract=off", "-fopenmp-simd", "-DWGX_SIMD")
 LDLIBS = ("-lm",)
+#: Tried in addition, if the compiler accepts it: the .so is built for (and cached on) this
+#: machine, so the widest vector unit can be used (AVX2 doubles the batch throughput).
+#: Results are unchanged: vector IEEE operations round like scalar ones, and contraction
+#: stays off.
+NATIVE_FLAGS = ("-march=native",)
+
+
+@functools.lru_cache(maxsize=None)
+def _native_flags(cc: str) -> tuple:
+    """NATIVE_FLAGS if ``cc`` compiles a trivial C file with them, else ()."""
+    with tempfile.TemporaryDirectory() as d:
+        src = Path(d) / "probe.c"
+        src.write_text("int probe(void) { return 0; }\n")
+        cmd = [cc, *NATIVE_FLAGS, "-c", str(src), "-o", str(Path(d) / "probe.o")]
+        try:
+            ok = subprocess.run(cmd, capture_output=True).returncode == 0
+        except OSError:
+            ok = False
+    return NATIVE_FLAGS if ok else ()
 
 
 def _generated_dir(generated_dir=None) -> Path:
@@ -97,7 +117,6 @@ def find_c_compiler() -> str:
 
 _c_double = ctypes.c_double
 _c_double_p = ctypes.POINTER(ctypes.c_double)
-_c_int_p = ctypes.POINTER(ctypes.c_int)
 
 # symbol -> (restype, argtypes)
 _SIGNATURES = {
@@ -105,7 +124,7 @@ _SIGNATURES = {
     "char_coeffs": (None, [_c_double] * 8 + [_c_double_p]),
     "equilibrium_char_coeffs": (None, [_c_double] * 7 + [_c_double_p]),
     "linearly_stable": (ctypes.c_int, [_c_double] * 7),
-    "linearly_stable_n": (None, [ctypes.c_long] + [_c_double_p] * 7 + [_c_int_p]),
+    "linearly_stable_n": (None, [ctypes.c_long] + [_c_double_p] * 7 + [_c_double_p]),
 }
 
 
@@ -158,10 +177,10 @@ class CKernels:
         shape = arrs[0].shape
         flat = [np.ascontiguousarray(a.reshape(-1), dtype=np.float64) for a in arrs]
         n = flat[0].size
-        out = np.zeros(n, dtype=np.intc)
+        out = np.zeros(n, dtype=np.float64)          # 1.0/0.0 mask, see the generated header
         if n:
             self._f["linearly_stable_n"](
-                n, *(a.ctypes.data_as(_c_double_p) for a in flat), out.ctypes.data_as(_c_int_p))
+                n, *(a.ctypes.data_as(_c_double_p) for a in flat), out.ctypes.data_as(_c_double_p))
         return (out != 0).reshape(shape)
 
 
@@ -169,7 +188,8 @@ def load_c(name: str = "wang_gui_xu", *, generated_dir=None, build_dir=None,
            verbose: bool = False) -> CKernels:
     """Compile ``generated/c/<name>.c`` (if not cached) and return a ``CKernels`` object.
 
-    Compiler: $CC or ``cc``; flags ``-O3 -std=c99 -fPIC -shared -ffp-contract=off ... -lm``.
+    Compiler: $CC or ``cc``; flags ``-O3 -std=c99 -fPIC -shared -ffp-contract=off ... -lm``
+    (CFLAGS), plus ``-march=native`` when the compiler accepts it (NATIVE_FLAGS).
     The shared object goes to ``build/c/<name>-<sha256[:16]>.so`` where the hash covers the
     .c and .h contents and the compile command; it is written to a temporary file in the
     same directory and atomically renamed, so concurrent builds are safe.  Raises
@@ -183,9 +203,10 @@ def load_c(name: str = "wang_gui_xu", *, generated_dir=None, build_dir=None,
             raise FileNotFoundError(
                 f"generated C kernel {p} not found; run `make derive` to generate it")
     cc = find_c_compiler()
+    flags = CFLAGS + _native_flags(cc)
     h = hashlib.sha256()
     for part in (src.read_bytes(), hdr.read_bytes(),
-                 "\0".join((cc,) + CFLAGS + LDLIBS).encode()):
+                 "\0".join((cc,) + flags + LDLIBS).encode()):
         h.update(hashlib.sha256(part).digest())
     key = h.hexdigest()[:16]
     bdir = _build_dir(build_dir)
@@ -194,7 +215,7 @@ def load_c(name: str = "wang_gui_xu", *, generated_dir=None, build_dir=None,
         bdir.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{name}-{key}.", suffix=".so", dir=bdir)
         os.close(fd)
-        cmd = [cc, *CFLAGS, "-I", str(cdir), "-o", tmp, str(src), *LDLIBS]
+        cmd = [cc, *flags, "-I", str(cdir), "-o", tmp, str(src), *LDLIBS]
         if verbose:
             print(" ".join(cmd), file=sys.stderr)
         try:

@@ -279,7 +279,7 @@ void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, dou
 { wgx_char_coeffs(mu, sqrt(wgx_omega_e_squared(mu,Re,eps,m,Ixx,Iyy,Izz)), Re, eps, m, Ixx, Iyy, Izz, out); }
 int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
 { return Izz > Iyy + TOYSHIFT; }
-void wgx_linearly_stable_n(long n, const double *mu, const double *Re, const double *eps, const double *m, const double *Ixx, const double *Iyy, const double *Izz, int *out)
+void wgx_linearly_stable_n(long n, const double *mu, const double *Re, const double *eps, const double *m, const double *Ixx, const double *Iyy, const double *Izz, double *out)
 { for (long i = 0; i < n; i++) out[i] = wgx_linearly_stable(mu[i], Re[i], eps[i], m[i], Ixx[i], Iyy[i], Izz[i]); }
 """
 

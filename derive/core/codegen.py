@@ -140,6 +140,13 @@ def _prune(assignments, results):
     return kept[::-1]
 
 
+def _conjuncts(expr):
+    """Top-level terms of a conjunction, in the printers' canonical order."""
+    if isinstance(expr, sp.And):
+        return sorted(expr.args, key=sp.default_sort_key)
+    return [expr]
+
+
 def render_kernels(kernels, *, template_env, module, prefix, header_info):
     """Render the C header, C source and Python module for a list of kernels.
 
@@ -160,6 +167,7 @@ def render_kernels(kernels, *, template_env, module, prefix, header_info):
             "py_steps": [(str(s), pprint.doprint(e)) for s, e in assignments],
             "c_outputs": [(name, cprint.doprint(e), doc) for (name, _, doc), e in zip(k.outputs, reduced)],
             "py_outputs": [(name, pprint.doprint(e), doc) for (name, _, doc), e in zip(k.outputs, reduced)],
+            "c_conditions": [cprint.doprint(c) for c in _conjuncts(reduced[0])] if k.kind == "bool" else [],
         })
     ctx = dict(module=module, prefix=prefix, items=items, **header_info)
     files = {}

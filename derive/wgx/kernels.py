@@ -15,7 +15,7 @@ import sympy as sp
 from ..core.codegen import Arg, Kernel
 from . import nondimensional as ND
 from .linear import char_coefficients, direct_linearisation, system_matrix
-from .stability import real_negative_roots_conditions
+from .stability import real_negative_roots_conditions_scaled
 from .symbols import Ixx, Iyy, Izz, Re, eps, m, mu
 from . import classical
 
@@ -81,10 +81,33 @@ def equilibrium_monic_forms():
     return [accurate_form(c[k]) for k in ("a2", "a0", "b4", "b2", "b0")]
 
 
-def criterion(a2, a0, b4, b2, b0):
-    """Criterion (39)-(40) on the monic coefficients (any consistent units)."""
-    return sp.And(*real_negative_roots_conditions([a2, a0]),
-                  *real_negative_roots_conditions([b4, b2, b0]))
+def cleared_factor(monic):
+    """Monic coefficients c_j = P_j / Q of one factor of (38), Q > 0 the common denominator
+    (a product of ix, iy, iz and a positive constant).  Returns (Q, [P_j]) as polynomials of
+    (ix, iy, iz, e): the factor times Q, with the same roots and no division."""
+    Q = sp.Integer(1)
+    for c in monic:
+        Q = sp.lcm(Q, sp.fraction(sp.factor(c))[1])
+    q = sp.Poly(Q, *ND.ND_VARS)
+    if not (q.is_monomial and q.LC() > 0 and q.degree(ND.e) == 0):
+        raise ValueError(f"denominator {Q} is not a positive monomial in ix, iy, iz")
+    return Q, [sp.factor(sp.cancel(c * Q)) for c in monic]
+
+
+def criterion(quadratic, cubic):
+    """Criterion (39)-(40): all roots x of both factors real and negative.  Each factor is
+    given as (leading coefficient > 0, [lower coefficients]); see stability.py."""
+    return sp.And(*real_negative_roots_conditions_scaled(*quadratic),
+                  *real_negative_roots_conditions_scaled(*cubic))
+
+
+def equilibrium_criterion():
+    """(39)-(40) at the equilibrium, on the division-free factors  Q x^k + P_{k-1} x^(k-1) ...
+    (valid for ix, iy, iz > 0, i.e. m, Ixx, Iyy, Izz > 0, which the runtime enforces)."""
+    c = ND.monic_coefficients()
+    qa, pa = cleared_factor([c["a2"], c["a0"]])
+    qb, pb = cleared_factor([c["b4"], c["b2"], c["b0"]])
+    return criterion((qa, [accurate_form(p) for p in pa]), (qb, [accurate_form(p) for p in pb]))
 
 
 def kernels():
@@ -128,15 +151,18 @@ def kernels():
                steps=ND_STEPS, equations=["wgx:A.1-A.5", "wgx:eq17", "wgx:eq38"]),
         Kernel("linearly_stable",
                "Linear-stability criterion (39)-(40) at the relative equilibrium (21):\n"
-               "all roots s^2 of both factors of (38) real and negative.",
-               eq_args, [("stable", criterion(a2, a0, b4, b2, b0), "criterion holds")],
+               "all roots s^2 of both factors of (38) real and negative.  Assumes m, Ixx, Iyy,\n"
+               "Izz > 0 (positive denominators are cleared from the sign tests).",
+               eq_args, [("stable", equilibrium_criterion(), "criterion holds")],
                kind="bool", steps=ND_STEPS, equations=["wgx:eq39", "wgx:eq40", "wgx:eq17"],
                batch=True),
         Kernel("stable_from_coeffs",
-               "Criterion (39)-(40) evaluated on given coefficients A2..B0 (e.g. from char_coeffs).",
+               "Criterion (39)-(40) evaluated on given coefficients A2..B0 (e.g. from char_coeffs).\n"
+               "Assumes m, Ixx, Iyy, Izz > 0 (the leading coefficients m^2 Izz, m Ixx Iyy > 0).",
                args("m", "Ixx", "Iyy", "Izz", *coeff_names),
-               [("stable", criterion(*[sp.Symbol(k) / (m * m * Izz if k[0] == "A" else m * Ixx * Iyy)
-                                       for k in coeff_names]), "criterion holds")],
+               [("stable", criterion((m * m * Izz, [sp.Symbol(k) for k in coeff_names[:2]]),
+                                     (m * Ixx * Iyy, [sp.Symbol(k) for k in coeff_names[2:]])),
+                 "criterion holds")],
                kind="bool", equations=["wgx:eq39", "wgx:eq40"]),
         Kernel("classical_stable",
                "Classical linear attitude stability region (corrected Eq. 45): small-body, J2 = 0\n"

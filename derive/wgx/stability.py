@@ -27,6 +27,17 @@ def real_negative_roots_conditions(coeffs):
     return [sp.Ge(disc, 0)] + [sp.Gt(c, 0) for c in coeffs]
 
 
+def real_negative_roots_conditions_scaled(leading, coeffs):
+    """The same conditions for  leading x^k + c_{k-1} x^{k-1} + ... + c_0  with leading > 0
+    (the caller's assumption): [disc >= 0, c_{k-1} > 0, ..., c_0 > 0].  The discriminant of
+    the non-monic polynomial is leading^(2k-2) times that of the monic one, so every sign is
+    unchanged, and no division is needed (fewer operations, no rounding of quotients)."""
+    generic = sp.symbols(f"c0:{len(coeffs) + 1}")
+    disc = sp.discriminant(sp.Poly(list(generic), x), x)
+    disc = disc.xreplace(dict(zip(generic, [leading, *coeffs])))
+    return [sp.Ge(disc, 0)] + [sp.Gt(c, 0) for c in coeffs]
+
+
 def sigmas(Ixx=Ixx, Iyy=Iyy, Izz=Izz):
     """sigma_x = (Izz - Iyy)/Ixx, sigma_y = (Izz - Ixx)/Iyy as defined in Eq. (42)."""
     return (Izz - Iyy) / Ixx, (Izz - Ixx) / Iyy

@@ -163,7 +163,7 @@ void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, dou
     wgx_equilibrium_char_coeffs_impl(mu, Re, eps, m, Ixx, Iyy, Izz, out);
 }
 
-/* wgx:eq39, wgx:eq40, wgx:eq17; 268 operations. See wang_gui_xu.h. */
+/* wgx:eq39, wgx:eq40, wgx:eq17; 254 operations. See wang_gui_xu.h. */
 static inline int wgx_linearly_stable_impl(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
 {
     (void)mu;  /* the result does not depend on it (kept for a uniform interface) */
@@ -172,54 +172,50 @@ static inline int wgx_linearly_stable_impl(double mu, double Re, double eps, dou
     const double iy = Iyy*L2inv;
     const double iz = Izz*L2inv;
     const double e = eps/(Re*Re);
-    const double t0 = 1.0/(iz);
-    const double t1 = 6.0*ix;
-    const double t2 = 3.0*iz;
-    const double t3 = e*t2;
-    const double t4 = 3.0*iy;
-    const double t5 = t2 - 2.0;
-    const double t6 = iz*t5 + t1 + t3 - t4*(iz + 2.0);
-    const double t7 = 5.0*iz;
-    const double t8 = t7 + 1.0;
-    const double t9 = 3.0*e;
-    const double t10 = L2inv*(Ixx - Iyy)*(-t1*t8 + t2*(t7 + 3.0) + t4*t8 + t8*t9 - 2.0);
-    const double t11 = 9.0*iz;
-    const double t12 = 5.0*iy;
-    const double t13 = -iz;
-    const double t14 = 6.0*iz;
-    const double t15 = t4 + 2.0;
-    const double t16 = -iz*(t11 - 4.0) - t1*(4.0*iy + t13 + 1.0) + t4*(t14 + t15) + t9*(t12 + t13);
-    const double t17 = (iz*iz);
-    const double t18 = iy + t13;
-    const double t19 = iy*iz*t15 - t17*(t2 + 2.0) + t18*t3;
-    const double t20 = 1.0/(ix*iy);
-    const double t21 = -2.0*Ixx + Iyy + Izz;
-    const double t22 = 3.0*L2inv;
-    const double t23 = t9 + 2.0;
-    const double t24 = (L2inv*L2inv);
-    const double t25 = -Izz;
-    const double t26 = Ixx + t25;
-    const double t27 = Iyy + t25;
-    const double t28 = 12.0*iy;
-    const double t29 = 18.0*iz;
-    const double t30 = -18.0*ix*(5.0*e - 4.0*ix + t4 + t7 + 4.0) + t2*(t11 + 14.0) + t4*(12.0*iz + t4 + 10.0) + t9*(9.0*e + t28 + t29 + 26.0) + 16.0;
-    const double t31 = t20*t24*t26*t27*t30;
-    const double t32 = 2.0*iz;
-    const double t33 = t11*(t32 + 3.0) + 10.0;
-    const double t34 = -t2*t5 + t4*(t14 + t4 + 7.0) + 10.0;
-    const double t35 = iy*t32;
-    const double t36 = 4.0*iz;
-    const double t37 = 2.0*e*t18 + iy*(iz + t4 + 3.0) - iz*(t36 + 3.0);
-    const double t38 = e*t29;
-    const double t39 = 39.0*iz;
-    const double t40 = iy*(24.0*iy + t39 + 25.0) - iz*(t39 + 7.0) - t1*(t12 - t2 + 1.0) + t9*(-7.0*iz + t28 + 3.0) + 2.0;
-    const double t41 = -t32*(t2*(27.0*iz + 22.0) + 4.0) + t4*(9.0*iy*(iy + t14 + 2.0) + t7*(t2 + 10.0) + 8.0) + t9*(2.0*iy*(15.0*iy + 33.0*iz + 13.0) - 66.0*t17 + t9*(7.0*iy - t36));
-    const double t42 = t21*t22 + t23;
-    const double t43 = 1.0/(ix*ix);
-    const double t44 = 1.0/(iy*iy);
-    const double t45 = -ix*t16 + t19;
-    const double t46 = ix*(-t1*t40 + t41) + 2.0*t17*t33 - t34*t35 - t37*t38;
-    return (t0*((1.0/4.0)*t0*(t6*t6) - 6.0*t10) >= 0.0) & ((1.0/64.0)*t43*t44*(-27.0*(L2inv*L2inv*L2inv*L2inv)*(t26*t26)*(t27*t27)*(t30*t30)*(t42*t42) - 4.0*t20*(t46*t46*t46) + 4.0*t24*t26*t27*t30*t42*t43*t44*(t45*t45*t45) - 18.0*t31*t42*t45*t46 + t43*t44*(t45*t45)*(t46*t46)) >= 0.0) & ((3.0/2.0)*t0*t10 > 0.0) & (-1.0/2.0*t0*t6 > 0.0) & (-1.0/2.0*t20*(-ix*t16 + t19) > 0.0) & ((1.0/4.0)*t20*(ix*(-t1*t40 + t41) + 2.0*t17*t33 - t34*t35 - t37*t38) > 0.0) & ((1.0/8.0)*t31*(t21*t22 + t23) > 0.0);
+    const double t0 = 6.0*ix;
+    const double t1 = 3.0*iz;
+    const double t2 = e*t1;
+    const double t3 = t1 - 2.0;
+    const double t4 = -3.0*iy*(iz + 2.0) + iz*t3 + t0 + t2;
+    const double t5 = 3.0*L2inv;
+    const double t6 = 5.0*iz;
+    const double t7 = t6 + 1.0;
+    const double t8 = 3.0*e;
+    const double t9 = 3.0*iy;
+    const double t10 = (Ixx - Iyy)*(-t0*t7 + t1*(t6 + 3.0) + t7*t8 + t7*t9 - 2.0);
+    const double t11 = t9 + 2.0;
+    const double t12 = -iz;
+    const double t13 = iy + t12;
+    const double t14 = (iz*iz);
+    const double t15 = 9.0*iz;
+    const double t16 = 5.0*iy;
+    const double t17 = 4.0*iy;
+    const double t18 = 6.0*iz;
+    const double t19 = ix*(6.0*ix*(t12 + t17 + 1.0) + iz*(t15 - 4.0) - t8*(t12 + t16) - t9*(t11 + t18)) + iy*iz*t11 + t13*t2 - t14*(t1 + 2.0);
+    const double t20 = -2.0*Ixx + Iyy + Izz;
+    const double t21 = t8 + 2.0;
+    const double t22 = (L2inv*L2inv);
+    const double t23 = -Izz;
+    const double t24 = Ixx + t23;
+    const double t25 = Iyy + t23;
+    const double t26 = 12.0*iy;
+    const double t27 = 18.0*iz;
+    const double t28 = 18.0*ix;
+    const double t29 = t1*(t15 + 14.0) - t28*(5.0*e - 4.0*ix + t6 + t9 + 4.0) + t8*(9.0*e + t26 + t27 + 26.0) + t9*(12.0*iz + t9 + 10.0) + 16.0;
+    const double t30 = t22*t24*t25*t29;
+    const double t31 = 2.0*iz;
+    const double t32 = t15*(t31 + 3.0) + 10.0;
+    const double t33 = -t1*t3 + t9*(t18 + t9 + 7.0) + 10.0;
+    const double t34 = iy*t31;
+    const double t35 = 4.0*iz;
+    const double t36 = 2.0*e*t13 + iy*(iz + t9 + 3.0) - iz*(t35 + 3.0);
+    const double t37 = e*t27;
+    const double t38 = 39.0*iz;
+    const double t39 = iy*(24.0*iy + t38 + 25.0) - iz*(t38 + 7.0) - t0*(-t1 + t16 + 1.0) + t8*(-7.0*iz + t26 + 3.0) + 2.0;
+    const double t40 = -t31*(t1*(27.0*iz + 22.0) + 4.0) + t8*(2.0*iy*(15.0*iy + 33.0*iz + 13.0) - 66.0*t14 + t8*(7.0*iy - t35)) + t9*(9.0*iy*(iy + t18 + 2.0) + t6*(t1 + 10.0) + 8.0);
+    const double t41 = t20*t5 + t21;
+    const double t42 = ix*(-t0*t39 + t40) + 2.0*t14*t32 - t33*t34 - t36*t37;
+    return (-24.0*L2inv*iz*t10 + (t4*t4) >= 0.0) & (-1728.0*(L2inv*L2inv*L2inv*L2inv)*(ix*ix)*(iy*iy)*(t24*t24)*(t25*t25)*(t29*t29)*(t41*t41) - 64.0*ix*t17*(t42*t42*t42) - 64.0*iy*t19*t28*t30*t41*t42 + 256.0*(t19*t19*t19)*t22*t24*t25*t29*t41 + 64.0*(t19*t19)*(t42*t42) >= 0.0) & (-4.0*t19 > 0.0) & (-t4 > 0.0) & (t10*t5 > 0.0) & (t30*(t20*t5 + t21) > 0.0) & (2.0*ix*(-t0*t39 + t40) + 4.0*t14*t32 - 2.0*t33*t34 - 2.0*t36*t37 > 0.0);
 }
 
 int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
@@ -227,32 +223,88 @@ int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, 
     return wgx_linearly_stable_impl(mu, Re, eps, m, Ixx, Iyy, Izz);
 }
 
-void wgx_linearly_stable_n(long n, const double *restrict mu, const double *restrict Re, const double *restrict eps, const double *restrict m, const double *restrict Ixx, const double *restrict Iyy, const double *restrict Izz, int *restrict out)
+/* Batch form.  The body is repeated inside the loop (not a call, which compilers decline to
+ * inline for kernels this size) and a predicate is accumulated as a 1.0/0.0 mask by selects:
+ * both are what lets gcc/clang vectorise the loop. */
+void wgx_linearly_stable_n(long n, const double *restrict mu_v, const double *restrict Re_v, const double *restrict eps_v, const double *restrict m_v, const double *restrict Ixx_v, const double *restrict Iyy_v, const double *restrict Izz_v, double *restrict out)
 {
     long i;
-    /* Build with -fopenmp-simd -DWGX_SIMD to let the compiler vectorise this loop. */
 #if defined(WGX_SIMD)
     _Pragma("omp simd")
 #endif
     for (i = 0; i < n; ++i) {
-        out[i] = wgx_linearly_stable_impl(mu[i], Re[i], eps[i], m[i], Ixx[i], Iyy[i], Izz[i]);
+        (void)mu_v;
+        const double Re = Re_v[i];
+        const double eps = eps_v[i];
+        const double m = m_v[i];
+        const double Ixx = Ixx_v[i];
+        const double Iyy = Iyy_v[i];
+        const double Izz = Izz_v[i];
+        const double L2inv = 1.0/((Re*Re)*m);
+        const double ix = Ixx*L2inv;
+        const double iy = Iyy*L2inv;
+        const double iz = Izz*L2inv;
+        const double e = eps/(Re*Re);
+        const double t0 = 6.0*ix;
+        const double t1 = 3.0*iz;
+        const double t2 = e*t1;
+        const double t3 = t1 - 2.0;
+        const double t4 = -3.0*iy*(iz + 2.0) + iz*t3 + t0 + t2;
+        const double t5 = 3.0*L2inv;
+        const double t6 = 5.0*iz;
+        const double t7 = t6 + 1.0;
+        const double t8 = 3.0*e;
+        const double t9 = 3.0*iy;
+        const double t10 = (Ixx - Iyy)*(-t0*t7 + t1*(t6 + 3.0) + t7*t8 + t7*t9 - 2.0);
+        const double t11 = t9 + 2.0;
+        const double t12 = -iz;
+        const double t13 = iy + t12;
+        const double t14 = (iz*iz);
+        const double t15 = 9.0*iz;
+        const double t16 = 5.0*iy;
+        const double t17 = 4.0*iy;
+        const double t18 = 6.0*iz;
+        const double t19 = ix*(6.0*ix*(t12 + t17 + 1.0) + iz*(t15 - 4.0) - t8*(t12 + t16) - t9*(t11 + t18)) + iy*iz*t11 + t13*t2 - t14*(t1 + 2.0);
+        const double t20 = -2.0*Ixx + Iyy + Izz;
+        const double t21 = t8 + 2.0;
+        const double t22 = (L2inv*L2inv);
+        const double t23 = -Izz;
+        const double t24 = Ixx + t23;
+        const double t25 = Iyy + t23;
+        const double t26 = 12.0*iy;
+        const double t27 = 18.0*iz;
+        const double t28 = 18.0*ix;
+        const double t29 = t1*(t15 + 14.0) - t28*(5.0*e - 4.0*ix + t6 + t9 + 4.0) + t8*(9.0*e + t26 + t27 + 26.0) + t9*(12.0*iz + t9 + 10.0) + 16.0;
+        const double t30 = t22*t24*t25*t29;
+        const double t31 = 2.0*iz;
+        const double t32 = t15*(t31 + 3.0) + 10.0;
+        const double t33 = -t1*t3 + t9*(t18 + t9 + 7.0) + 10.0;
+        const double t34 = iy*t31;
+        const double t35 = 4.0*iz;
+        const double t36 = 2.0*e*t13 + iy*(iz + t9 + 3.0) - iz*(t35 + 3.0);
+        const double t37 = e*t27;
+        const double t38 = 39.0*iz;
+        const double t39 = iy*(24.0*iy + t38 + 25.0) - iz*(t38 + 7.0) - t0*(-t1 + t16 + 1.0) + t8*(-7.0*iz + t26 + 3.0) + 2.0;
+        const double t40 = -t31*(t1*(27.0*iz + 22.0) + 4.0) + t8*(2.0*iy*(15.0*iy + 33.0*iz + 13.0) - 66.0*t14 + t8*(7.0*iy - t35)) + t9*(9.0*iy*(iy + t18 + 2.0) + t6*(t1 + 10.0) + 8.0);
+        const double t41 = t20*t5 + t21;
+        const double t42 = ix*(-t0*t39 + t40) + 2.0*t14*t32 - t33*t34 - t36*t37;
+        double ok = 1.0;
+        ok = (-24.0*L2inv*iz*t10 + (t4*t4) >= 0.0) ? ok : 0.0;
+        ok = (-1728.0*(L2inv*L2inv*L2inv*L2inv)*(ix*ix)*(iy*iy)*(t24*t24)*(t25*t25)*(t29*t29)*(t41*t41) - 64.0*ix*t17*(t42*t42*t42) - 64.0*iy*t19*t28*t30*t41*t42 + 256.0*(t19*t19*t19)*t22*t24*t25*t29*t41 + 64.0*(t19*t19)*(t42*t42) >= 0.0) ? ok : 0.0;
+        ok = (-4.0*t19 > 0.0) ? ok : 0.0;
+        ok = (-t4 > 0.0) ? ok : 0.0;
+        ok = (t10*t5 > 0.0) ? ok : 0.0;
+        ok = (t30*(t20*t5 + t21) > 0.0) ? ok : 0.0;
+        ok = (2.0*ix*(-t0*t39 + t40) + 4.0*t14*t32 - 2.0*t33*t34 - 2.0*t36*t37 > 0.0) ? ok : 0.0;
+        out[i] = ok;
     }
 }
 
-/* wgx:eq39, wgx:eq40; 60 operations. See wang_gui_xu.h. */
+/* wgx:eq39, wgx:eq40; 42 operations. See wang_gui_xu.h. */
 static inline int wgx_stable_from_coeffs_impl(double m, double Ixx, double Iyy, double Izz, double A2, double A0, double B4, double B2, double B0)
 {
-    const double t0 = 1.0/(Izz);
-    const double t1 = 1.0/(m*m);
-    const double t2 = t0*t1;
-    const double t3 = 1.0/(Ixx);
-    const double t4 = 1.0/(Iyy);
-    const double t5 = 1.0/(m);
-    const double t6 = t3*t4*t5;
-    const double t7 = 1.0/(Ixx*Ixx);
-    const double t8 = 1.0/(Iyy*Iyy);
-    const double t9 = t1*t7*t8;
-    return (t2*(-4.0*A0 + (A2*A2)*t0*t1) >= 0.0) & (t9*(-27.0*(B0*B0) + 18.0*B0*B2*B4*t3*t4*t5 - 4.0*B0*(B4*B4*B4)*t9 - 4.0*(B2*B2*B2)*t6 + (B2*B2)*(B4*B4)*t1*t7*t8) >= 0.0) & (A0*t2 > 0.0) & (A2*t2 > 0.0) & (B0*t6 > 0.0) & (B2*t6 > 0.0) & (B4*t6 > 0.0);
+    const double t0 = (m*m);
+    return (-4.0*A0*Izz*t0 + (A2*A2) >= 0.0) & (-27.0*(B0*B0)*(Ixx*Ixx)*(Iyy*Iyy)*t0 + 18.0*B0*B2*B4*Ixx*Iyy*m - 4.0*B0*(B4*B4*B4) - 4.0*(B2*B2*B2)*Ixx*Iyy*m + (B2*B2)*(B4*B4) >= 0.0) & (A0 > 0.0) & (A2 > 0.0) & (B0 > 0.0) & (B2 > 0.0) & (B4 > 0.0);
 }
 
 int wgx_stable_from_coeffs(double m, double Ixx, double Iyy, double Izz, double A2, double A0, double B4, double B2, double B0)

@@ -76,7 +76,8 @@ void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, dou
 
 /*
  * wgx_linearly_stable: Linear-stability criterion (39)-(40) at the relative equilibrium (21):
- * all roots s^2 of both factors of (38) real and negative.
+ * all roots s^2 of both factors of (38) real and negative.  Assumes m, Ixx, Iyy,
+ * Izz > 0 (positive denominators are cleared from the sign tests).
  *
  *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
  *   Re: orbit radius of the relative equilibrium [m]
@@ -86,14 +87,17 @@ void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, dou
  *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
  *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
  * Returns 1 if the predicate holds, else 0.
- * Implements: wgx:eq39, wgx:eq40, wgx:eq17.  Operation count (after CSE): 268.
+ * Implements: wgx:eq39, wgx:eq40, wgx:eq17.  Operation count (after CSE): 254.
  */
 int wgx_linearly_stable(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz);
-/* wgx_linearly_stable_n: wgx_linearly_stable applied elementwise to n points (arrays of length n). */
-void wgx_linearly_stable_n(long n, const double *restrict mu, const double *restrict Re, const double *restrict eps, const double *restrict m, const double *restrict Ixx, const double *restrict Iyy, const double *restrict Izz, int *out);
+/* wgx_linearly_stable_n: wgx_linearly_stable applied elementwise to n points (input arrays of length n,
+ * not overlapping out).  out[i] = 1.0 if the predicate holds at point i, else 0.0 (a double
+ * mask: an int output keeps compilers from vectorising the loop). */
+void wgx_linearly_stable_n(long n, const double *mu_v, const double *Re_v, const double *eps_v, const double *m_v, const double *Ixx_v, const double *Iyy_v, const double *Izz_v, double *out);
 
 /*
  * wgx_stable_from_coeffs: Criterion (39)-(40) evaluated on given coefficients A2..B0 (e.g. from char_coeffs).
+ * Assumes m, Ixx, Iyy, Izz > 0 (the leading coefficients m^2 Izz, m Ixx Iyy > 0).
  *
  *   m: mass of the rigid body [kg]
  *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
@@ -105,7 +109,7 @@ void wgx_linearly_stable_n(long n, const double *restrict mu, const double *rest
  *   B2: coefficient B2 of (38) [kg^3 m^4 s^-4]
  *   B0: coefficient B0 of (38) [kg^3 m^4 s^-6]
  * Returns 1 if the predicate holds, else 0.
- * Implements: wgx:eq39, wgx:eq40.  Operation count (after CSE): 60.
+ * Implements: wgx:eq39, wgx:eq40.  Operation count (after CSE): 42.
  */
 int wgx_stable_from_coeffs(double m, double Ixx, double Iyy, double Izz, double A2, double A0, double B4, double B2, double B0);
 

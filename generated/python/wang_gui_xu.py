@@ -225,7 +225,8 @@ def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
 
 def linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz):
     """Linear-stability criterion (39)-(40) at the relative equilibrium (21):
-    all roots s^2 of both factors of (38) real and negative.
+    all roots s^2 of both factors of (38) real and negative.  Assumes m, Ixx, Iyy,
+    Izz > 0 (positive denominators are cleared from the sign tests).
 
     Parameters
     ----------
@@ -241,7 +242,7 @@ def linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz):
     -------
     bool ndarray: the predicate.
 
-    Implements wgx:eq39, wgx:eq40, wgx:eq17.  Operation count (after CSE): 268.
+    Implements wgx:eq39, wgx:eq40, wgx:eq17.  Operation count (after CSE): 254.
     """
     mu = np.asarray(mu, dtype=float)
     Re = np.asarray(Re, dtype=float)
@@ -255,57 +256,54 @@ def linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz):
     iy = Iyy*L2inv
     iz = Izz*L2inv
     e = eps/(Re*Re)
-    t0 = 1.0/(iz)
-    t1 = 6.0*ix
-    t2 = 3.0*iz
-    t3 = e*t2
-    t4 = 3.0*iy
-    t5 = t2 - 2.0
-    t6 = iz*t5 + t1 + t3 - t4*(iz + 2.0)
-    t7 = 5.0*iz
-    t8 = t7 + 1.0
-    t9 = 3.0*e
-    t10 = L2inv*(Ixx - Iyy)*(-t1*t8 + t2*(t7 + 3.0) + t4*t8 + t8*t9 - 2.0)
-    t11 = 9.0*iz
-    t12 = 5.0*iy
-    t13 = -iz
-    t14 = 6.0*iz
-    t15 = t4 + 2.0
-    t16 = -iz*(t11 - 4.0) - t1*(4.0*iy + t13 + 1.0) + t4*(t14 + t15) + t9*(t12 + t13)
-    t17 = (iz*iz)
-    t18 = iy + t13
-    t19 = iy*iz*t15 - t17*(t2 + 2.0) + t18*t3
-    t20 = 1.0/(ix*iy)
-    t21 = -2.0*Ixx + Iyy + Izz
-    t22 = 3.0*L2inv
-    t23 = t9 + 2.0
-    t24 = (L2inv*L2inv)
-    t25 = -Izz
-    t26 = Ixx + t25
-    t27 = Iyy + t25
-    t28 = 12.0*iy
-    t29 = 18.0*iz
-    t30 = -18.0*ix*(5.0*e - 4.0*ix + t4 + t7 + 4.0) + t2*(t11 + 14.0) + t4*(12.0*iz + t4 + 10.0) + t9*(9.0*e + t28 + t29 + 26.0) + 16.0
-    t31 = t20*t24*t26*t27*t30
-    t32 = 2.0*iz
-    t33 = t11*(t32 + 3.0) + 10.0
-    t34 = -t2*t5 + t4*(t14 + t4 + 7.0) + 10.0
-    t35 = iy*t32
-    t36 = 4.0*iz
-    t37 = 2.0*e*t18 + iy*(iz + t4 + 3.0) - iz*(t36 + 3.0)
-    t38 = e*t29
-    t39 = 39.0*iz
-    t40 = iy*(24.0*iy + t39 + 25.0) - iz*(t39 + 7.0) - t1*(t12 - t2 + 1.0) + t9*(-7.0*iz + t28 + 3.0) + 2.0
-    t41 = -t32*(t2*(27.0*iz + 22.0) + 4.0) + t4*(9.0*iy*(iy + t14 + 2.0) + t7*(t2 + 10.0) + 8.0) + t9*(2.0*iy*(15.0*iy + 33.0*iz + 13.0) - 66.0*t17 + t9*(7.0*iy - t36))
-    t42 = t21*t22 + t23
-    t43 = 1.0/(ix*ix)
-    t44 = 1.0/(iy*iy)
-    t45 = -ix*t16 + t19
-    t46 = ix*(-t1*t40 + t41) + 2.0*t17*t33 - t34*t35 - t37*t38
-    return np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.greater_equal(t0*((1.0/4.0)*t0*(t6*t6) - 6.0*t10), 0.0), np.greater_equal((1.0/64.0)*t43*t44*(-27.0*(L2inv*L2inv*L2inv*L2inv)*(t26*t26)*(t27*t27)*(t30*t30)*(t42*t42) - 4.0*t20*(t46*t46*t46) + 4.0*t24*t26*t27*t30*t42*t43*t44*(t45*t45*t45) - 18.0*t31*t42*t45*t46 + t43*t44*(t45*t45)*(t46*t46)), 0.0)), np.greater((3.0/2.0)*t0*t10, 0.0)), np.greater(-1.0/2.0*t0*t6, 0.0)), np.greater(-1.0/2.0*t20*(-ix*t16 + t19), 0.0)), np.greater((1.0/4.0)*t20*(ix*(-t1*t40 + t41) + 2.0*t17*t33 - t34*t35 - t37*t38), 0.0)), np.greater((1.0/8.0)*t31*(t21*t22 + t23), 0.0))
+    t0 = 6.0*ix
+    t1 = 3.0*iz
+    t2 = e*t1
+    t3 = t1 - 2.0
+    t4 = -3.0*iy*(iz + 2.0) + iz*t3 + t0 + t2
+    t5 = 3.0*L2inv
+    t6 = 5.0*iz
+    t7 = t6 + 1.0
+    t8 = 3.0*e
+    t9 = 3.0*iy
+    t10 = (Ixx - Iyy)*(-t0*t7 + t1*(t6 + 3.0) + t7*t8 + t7*t9 - 2.0)
+    t11 = t9 + 2.0
+    t12 = -iz
+    t13 = iy + t12
+    t14 = (iz*iz)
+    t15 = 9.0*iz
+    t16 = 5.0*iy
+    t17 = 4.0*iy
+    t18 = 6.0*iz
+    t19 = ix*(6.0*ix*(t12 + t17 + 1.0) + iz*(t15 - 4.0) - t8*(t12 + t16) - t9*(t11 + t18)) + iy*iz*t11 + t13*t2 - t14*(t1 + 2.0)
+    t20 = -2.0*Ixx + Iyy + Izz
+    t21 = t8 + 2.0
+    t22 = (L2inv*L2inv)
+    t23 = -Izz
+    t24 = Ixx + t23
+    t25 = Iyy + t23
+    t26 = 12.0*iy
+    t27 = 18.0*iz
+    t28 = 18.0*ix
+    t29 = t1*(t15 + 14.0) - t28*(5.0*e - 4.0*ix + t6 + t9 + 4.0) + t8*(9.0*e + t26 + t27 + 26.0) + t9*(12.0*iz + t9 + 10.0) + 16.0
+    t30 = t22*t24*t25*t29
+    t31 = 2.0*iz
+    t32 = t15*(t31 + 3.0) + 10.0
+    t33 = -t1*t3 + t9*(t18 + t9 + 7.0) + 10.0
+    t34 = iy*t31
+    t35 = 4.0*iz
+    t36 = 2.0*e*t13 + iy*(iz + t9 + 3.0) - iz*(t35 + 3.0)
+    t37 = e*t27
+    t38 = 39.0*iz
+    t39 = iy*(24.0*iy + t38 + 25.0) - iz*(t38 + 7.0) - t0*(-t1 + t16 + 1.0) + t8*(-7.0*iz + t26 + 3.0) + 2.0
+    t40 = -t31*(t1*(27.0*iz + 22.0) + 4.0) + t8*(2.0*iy*(15.0*iy + 33.0*iz + 13.0) - 66.0*t14 + t8*(7.0*iy - t35)) + t9*(9.0*iy*(iy + t18 + 2.0) + t6*(t1 + 10.0) + 8.0)
+    t41 = t20*t5 + t21
+    t42 = ix*(-t0*t39 + t40) + 2.0*t14*t32 - t33*t34 - t36*t37
+    return np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.greater_equal(-24.0*L2inv*iz*t10 + (t4*t4), 0.0), np.greater_equal(-1728.0*(L2inv*L2inv*L2inv*L2inv)*(ix*ix)*(iy*iy)*(t24*t24)*(t25*t25)*(t29*t29)*(t41*t41) - 64.0*ix*t17*(t42*t42*t42) - 64.0*iy*t19*t28*t30*t41*t42 + 256.0*(t19*t19*t19)*t22*t24*t25*t29*t41 + 64.0*(t19*t19)*(t42*t42), 0.0)), np.greater(-4.0*t19, 0.0)), np.greater(-t4, 0.0)), np.greater(t10*t5, 0.0)), np.greater(t30*(t20*t5 + t21), 0.0)), np.greater(2.0*ix*(-t0*t39 + t40) + 4.0*t14*t32 - 2.0*t33*t34 - 2.0*t36*t37, 0.0))
 
 def stable_from_coeffs(m, Ixx, Iyy, Izz, A2, A0, B4, B2, B0):
     """Criterion (39)-(40) evaluated on given coefficients A2..B0 (e.g. from char_coeffs).
+    Assumes m, Ixx, Iyy, Izz > 0 (the leading coefficients m^2 Izz, m Ixx Iyy > 0).
 
     Parameters
     ----------
@@ -323,7 +321,7 @@ def stable_from_coeffs(m, Ixx, Iyy, Izz, A2, A0, B4, B2, B0):
     -------
     bool ndarray: the predicate.
 
-    Implements wgx:eq39, wgx:eq40.  Operation count (after CSE): 60.
+    Implements wgx:eq39, wgx:eq40.  Operation count (after CSE): 42.
     """
     m = np.asarray(m, dtype=float)
     Ixx = np.asarray(Ixx, dtype=float)
@@ -334,17 +332,8 @@ def stable_from_coeffs(m, Ixx, Iyy, Izz, A2, A0, B4, B2, B0):
     B4 = np.asarray(B4, dtype=float)
     B2 = np.asarray(B2, dtype=float)
     B0 = np.asarray(B0, dtype=float)
-    t0 = 1.0/(Izz)
-    t1 = 1.0/(m*m)
-    t2 = t0*t1
-    t3 = 1.0/(Ixx)
-    t4 = 1.0/(Iyy)
-    t5 = 1.0/(m)
-    t6 = t3*t4*t5
-    t7 = 1.0/(Ixx*Ixx)
-    t8 = 1.0/(Iyy*Iyy)
-    t9 = t1*t7*t8
-    return np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.greater_equal(t2*(-4.0*A0 + (A2*A2)*t0*t1), 0.0), np.greater_equal(t9*(-27.0*(B0*B0) + 18.0*B0*B2*B4*t3*t4*t5 - 4.0*B0*(B4*B4*B4)*t9 - 4.0*(B2*B2*B2)*t6 + (B2*B2)*(B4*B4)*t1*t7*t8), 0.0)), np.greater(A0*t2, 0.0)), np.greater(A2*t2, 0.0)), np.greater(B0*t6, 0.0)), np.greater(B2*t6, 0.0)), np.greater(B4*t6, 0.0))
+    t0 = (m*m)
+    return np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.logical_and(np.greater_equal(-4.0*A0*Izz*t0 + (A2*A2), 0.0), np.greater_equal(-27.0*(B0*B0)*(Ixx*Ixx)*(Iyy*Iyy)*t0 + 18.0*B0*B2*B4*Ixx*Iyy*m - 4.0*B0*(B4*B4*B4) - 4.0*(B2*B2*B2)*Ixx*Iyy*m + (B2*B2)*(B4*B4), 0.0)), np.greater(A0, 0.0)), np.greater(A2, 0.0)), np.greater(B0, 0.0)), np.greater(B2, 0.0)), np.greater(B4, 0.0))
 
 def classical_stable(sigma_x, sigma_y):
     """Classical linear attitude stability region (corrected Eq. 45): small-body, J2 = 0
