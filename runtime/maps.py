@@ -102,6 +102,27 @@ class StabilityMap:
             return None
 
 
+#: Points per call of a numpy kernel: a few hundred temporaries of this size stay in cache,
+#: ~2x faster than one call on a whole 40401-point map (`make bench`, diagnostics).
+NUMPY_BLOCK = 16384
+
+
+def blocked(fn, block=NUMPY_BLOCK):
+    """Elementwise numpy kernel ``fn(*arrays)`` -> the same function evaluated on blocks of
+    ``block`` points of the broadcast, flattened inputs (same results, less memory traffic)."""
+    def run(*args):
+        arrs = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in args))
+        shape = arrs[0].shape
+        flat = [a.reshape(-1) for a in arrs]
+        n = flat[0].size
+        if n <= block:
+            return np.asarray(fn(*arrs))
+        parts = [np.asarray(fn(*(a[i:i + block] for a in flat))) for i in range(0, n, block)]
+        return np.concatenate(parts).reshape(shape)
+    run.__doc__ = f"{fn.__name__} evaluated in blocks of {block} points."
+    return run
+
+
 def resolve_backend(backend):
     """Return (label, stable_fn, classical_module) for ``backend``:
     "python" (generated numpy module), "c" (compiled C library, classical region from the
@@ -110,13 +131,13 @@ def resolve_backend(backend):
     if isinstance(backend, str):
         if backend == "python":
             mod = load_python()
-            return "python", mod.linearly_stable, mod
+            return "python", blocked(mod.linearly_stable), mod
         if backend == "c":
             ck = load_c()
             return "c", ck.linearly_stable_n, load_python()
         raise ValueError(f"backend must be 'python' or 'c', got {backend!r}")
     from .loader import CKernels
-    fn = getattr(backend, "linearly_stable_n", None) or backend.linearly_stable
+    fn = getattr(backend, "linearly_stable_n", None) or blocked(backend.linearly_stable)
     classical = backend if hasattr(backend, "classical_stable") else load_python()
     label = ("c" if isinstance(backend, CKernels) else
              "python" if isinstance(backend, types.ModuleType) else type(backend).__name__)

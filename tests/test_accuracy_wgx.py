@@ -1,11 +1,13 @@
 """Generated kernels against the 50-digit evaluation of the derived expressions.
 
-Error bound stated and asserted: |k - r| / max(|r|, 1e-25 * natural scale) <= 3e-11 for the
-equilibrium coefficients over the sigma square of all 15 figure cases.  Measured (`make accuracy`,
-16 x 16 cell-centre grids): max 1.3e-11 (the unfactored B2/B4 Horner polynomials near their zeros),
-typically 1e-13.  The issue's target of 1e-12 is NOT yet met everywhere; this bound documents
-what is achieved so a regression is caught.  The literal Appendix form loses ~log10(m Re^2/I)
-digits (10 at Ixx/m = 5e3): asserted to be worse than 1e-8 there, so the cancellation is real.
+Error bound stated and asserted (the issue's target): |k - r| / max(|r|, 1e-25 * natural scale)
+<= 1e-12 for the equilibrium coefficients over the sigma square of all 15 figure cases, at 100
+random points and at the points nearest to the zeros of B2 that the previous, double-only
+form got wrong by 1.3e-11.  Measured (`make accuracy`, 16 x 16 cell-centre grids, 19200
+coefficient values): max 2.0e-15, i.e. a few ulps; the factors that can cancel are evaluated in
+double-double (derive/core/doubledouble.py, kernels.accurate_form).  The literal Appendix form
+loses ~log10(m Re^2/I) digits (10 at Ixx/m = 5e3): asserted to be worse than 1e-8 there, so
+the cancellation is real.
 """
 import numpy as np
 import pytest
@@ -14,7 +16,7 @@ from runtime import constants
 from tests import wgx_reference as ref
 from tests.measure_wgx_accuracy import measure_case
 
-BOUND = 3e-11
+BOUND = 1e-12
 
 
 @pytest.mark.parametrize("fig", sorted(constants.FIGURES))
@@ -55,3 +57,19 @@ def test_random_points_100(wgx_py, wgx_c):
         assert abs(wgx_c.omega_e_squared(*p) - w_ref) <= 1e-15 * abs(w_ref)
         assert abs(float(wgx_py.omega_e_squared(*p)) - w_ref) <= 1e-15 * abs(w_ref)
     assert worst <= BOUND, worst
+
+
+# (J2, Ixx/m, index on the 16 x 16 cell-centre grid of ref.case_points): the four worst
+# points of the former double-only Horner form (1.3e-11, 1.3e-11, 7.0e-12, 4.9e-12; B2 within
+# 4e-3 of zero in natural units), measured with tests/measure_wgx_accuracy.py at d669efc.
+NEAR_B2_ZERO = [(-0.2, 5e3, 71), (0.0, 5e7, 31), (-0.2, 5e7, 71), (-0.2, 5e3, 232)]
+
+
+@pytest.mark.parametrize("J2,a,i", NEAR_B2_ZERO)
+def test_near_zero_of_B2(J2, a, i, wgx_py, wgx_c):
+    pts = ref.case_points(J2, a, 16)
+    p = tuple(float(v[i]) for v in pts)
+    r, sc = ref.reference_coeffs(*p), ref.natural_scales(*p)
+    assert abs(float(r[3])) < 5e-3 * sc[3]           # really near a zero of B2
+    for k in (wgx_py.equilibrium_char_coeffs(*p), wgx_c.equilibrium_char_coeffs(*p)):
+        assert max(ref.relative_errors(np.ravel(k), r, sc)) <= BOUND

@@ -347,3 +347,15 @@ def test_load_python_by_path(tmp_path):
     assert load_python("toy", generated_dir=tmp_path / "generated") is mod
     (d / "toy.py").write_text("def f(x):\n    return x * 3\n")
     assert load_python("toy", generated_dir=tmp_path / "generated").f(3) == 9
+
+
+def test_blocked_numpy_kernel_equals_one_call(wgx_py):
+    # runtime.maps.blocked: same verdicts as one whole-array call (the kernel is elementwise),
+    # including a ragged last block and broadcasting of scalar arguments.
+    from runtime.maps import blocked
+    from tests import wgx_reference as ref
+    pts = ref.case_points(0.2, 5e7, 23)                       # 529 points
+    whole = wgx_py.linearly_stable(*pts)
+    got = blocked(wgx_py.linearly_stable, block=100)(pts[0][0], *pts[1:])
+    assert got.shape == whole.shape and np.array_equal(got, whole)
+    assert 0 < whole.sum() < whole.size                        # both verdicts occur

@@ -98,7 +98,7 @@ def test_c_scalar_functions_match_python(py, ck):
     # short expression: ~1 ulp.  char_coeffs (Appendix form, Omega free) is compared at an
     # Omega away from the equilibrium (1.3 x Keplerian), where its terms do not cancel:
     # 1e-12.  equilibrium_char_coeffs is the symbolic, nondimensional, factored form
-    # (derive/wgx/kernels.py, documented ~1e-13): 1e-10.  (For the record: the Appendix form
+    # (derive/wgx/kernels.py, double-double factors, bitwise equal in practice): 1e-10.  (For the record: the Appendix form
     # evaluated *at* the equilibrium loses ~ -log10(Ixx/(m Re^2)) digits - measured against
     # 60-digit mpmath 1e-7 relative at Ixx/m = 5e3, 4e-11 at 5e7 - so it is not compared there.)
     rng = np.random.default_rng(1)

@@ -118,6 +118,8 @@ class Kernel:
     equations: Sequence[str] = ()
     batch: bool = False            # also emit a C loop over arrays (prefix + name + "_n")
     shape: tuple = ()              # matrix-valued kernel: outputs are the row-major entries
+    dd: object = None              # doubledouble.DDProgram: dd-evaluated values, computed first;
+                                   # its output symbols are doubles usable in steps/outputs
 
     def body(self):
         """Steps + CSE of the outputs -> (assignments, output expressions, op count)."""
@@ -157,7 +159,9 @@ def render_kernels(kernels, *, template_env, module, prefix, header_info):
     for k in kernels:
         assignments, reduced, ops = k.body()
         used = set().union(*[e.free_symbols for _, e in assignments], *[e.free_symbols for e in reduced])
-        used_names = {str(u) for u in used}
+        used_names = {str(u) for u in used} | (k.dd.used_args() if k.dd is not None else set())
+        dd_ops = list(k.dd.ops) if k.dd is not None else []
+        dd_outputs = [(str(sym), name) for sym, name in k.dd.outputs] if k.dd is not None else []
         items.append({
             "kernel": k,
             "unused": [a.name for a in k.args if a.name not in used_names],
@@ -168,8 +172,11 @@ def render_kernels(kernels, *, template_env, module, prefix, header_info):
             "c_outputs": [(name, cprint.doprint(e), doc) for (name, _, doc), e in zip(k.outputs, reduced)],
             "py_outputs": [(name, pprint.doprint(e), doc) for (name, _, doc), e in zip(k.outputs, reduced)],
             "c_conditions": [cprint.doprint(c) for c in _conjuncts(reduced[0])] if k.kind == "bool" else [],
+            "dd_ops": dd_ops,
+            "dd_outputs": dd_outputs,
         })
-    ctx = dict(module=module, prefix=prefix, items=items, **header_info)
+    ctx = dict(module=module, prefix=prefix, items=items,
+               uses_dd=any(it["dd_ops"] for it in items), **header_info)
     files = {}
     for tpl, path in (("c/header.h.j2", f"c/{module}.h"), ("c/source.c.j2", f"c/{module}.c"),
                       ("python/module.py.j2", f"python/{module}.py")):

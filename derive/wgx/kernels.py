@@ -13,6 +13,7 @@ Forms chosen (see nondimensional.py for why):
 import sympy as sp
 
 from ..core.codegen import Arg, Kernel
+from ..core.doubledouble import DDProgram
 from . import nondimensional as ND
 from .linear import char_coefficients, direct_linearisation, system_matrix
 from .stability import real_negative_roots_conditions_scaled
@@ -61,24 +62,43 @@ def _linear_from_dimensional(f):
     return c0 + ce * ND.e + sp.Mul(inertial, L2inv, evaluate=False)
 
 
-def accurate_form(expr):
-    """Rewrite a factored rational function of (ix, iy, iz, e) for accurate evaluation."""
+def new_dd_program():
+    """A dd program whose inputs are ix, iy, iz, e computed in double-double from the kernel
+    arguments (so that the rounding of ix = Ixx/(m Re^2) etc. is not amplified either)."""
+    prog = DDProgram(["mu", "Re", "eps", "m", "Ixx", "Iyy", "Izz"])
+    prog.define(L2inv, 1 / (m * Re ** 2))
+    for v, I in _DIMENSIONAL.items():
+        prog.define(v, I * L2inv)
+    prog.define(ND.e, eps / Re ** 2)
+    return prog
+
+
+def _pure_inertia_difference(poly):
+    """cx ix + cy iy + cz iz: evaluated from (cx Ixx + cy Iyy + cz Izz)/(m Re^2), whose
+    difference of exact inputs is correctly rounded where the inertias are close (Sterbenz)."""
+    return (poly.total_degree() == 1 and poly.coeff_monomial(1) == 0
+            and poly.degree(ND.e) == 0)
+
+
+def accurate_form(expr, dd=None):
+    """Rewrite a factored rational function of (ix, iy, iz, e) for accurate evaluation:
+    linear factors from dimensional differences, other factors in Horner form, and (if a
+    DDProgram ``dd`` is given) every other factor in double-double: a sum whose terms can
+    cancel (e.g. B2's factor near a stability boundary, or 2 + 3e + ... when J2 < 0)
+    loses log10(condition) digits in any double evaluation order."""
     num, den = sp.fraction(sp.factor(expr))
     const, factors = sp.factor_list(num, *ND.ND_VARS)
     pieces = [const]
     for f, k in factors:
-        if sp.Poly(f, *ND.ND_VARS).total_degree() == 1:
+        poly = sp.Poly(f, *ND.ND_VARS)
+        if _pure_inertia_difference(poly) or (dd is None and poly.total_degree() == 1):
             g = _linear_from_dimensional(f)
+        elif dd is not None and len(poly.terms()) > 1:
+            g = dd.define(sp.Symbol(f"F{len(dd.outputs)}"), sp.horner(poly), output=True)
         else:
-            g = sp.horner(sp.Poly(f, *ND.ND_VARS))
+            g = sp.horner(poly)
         pieces.append(g ** k if k > 1 else g)
     return sp.Mul(*pieces, evaluate=False) / den
-
-
-def equilibrium_monic_forms():
-    """(a2, a0, b4, b2, b0) in accurate form."""
-    c = ND.monic_coefficients()
-    return [accurate_form(c[k]) for k in ("a2", "a0", "b4", "b2", "b0")]
 
 
 def cleared_factor(monic):
@@ -114,7 +134,9 @@ def kernels():
     eq_args = args("mu", "Re", "eps", "m", "Ixx", "Iyy", "Izz")
     coeff_names = ("A2", "A0", "B4", "B2", "B0")
     derived = char_coefficients()
-    a2, a0, b4, b2, b0 = equilibrium_monic_forms()
+    dd = new_dd_program()
+    c = ND.monic_coefficients()
+    a2, a0, b4, b2, b0 = [accurate_form(c[k], dd) for k in ("a2", "a0", "b4", "b2", "b0")]
     n2 = ND.n2
     scale = {"A2": m * m * Izz * n2, "A0": m * m * Izz * n2 * n2, "B4": m * Ixx * Iyy * n2,
              "B2": m * Ixx * Iyy * n2 * n2, "B0": m * Ixx * Iyy * n2 * n2 * n2}
@@ -145,10 +167,12 @@ def kernels():
                equations=["wgx:A.1", "wgx:A.2", "wgx:A.3", "wgx:A.4", "wgx:A.5"]),
         Kernel("equilibrium_char_coeffs",
                "A2, A0, B4, B2, B0 of (38) at the relative equilibrium, Omega_e eliminated through\n"
-               "(17) symbolically; nondimensional factored form, accurate to ~1e-13 relative.",
+               "(17) symbolically; nondimensional factored form.  The factors that can cancel\n"
+               "(of A2, B4, B2) are evaluated in double-double arithmetic, the rest in double:\n"
+               "accurate to a few units of 1e-16 relative (tests/test_accuracy_wgx.py).",
                eq_args,
                [(k, scale[k] * f, COEFF_DOCS[k]) for k, f in zip(coeff_names, (a2, a0, b4, b2, b0))],
-               steps=ND_STEPS, equations=["wgx:A.1-A.5", "wgx:eq17", "wgx:eq38"]),
+               steps=ND_STEPS, equations=["wgx:A.1-A.5", "wgx:eq17", "wgx:eq38"], dd=dd),
         Kernel("linearly_stable",
                "Linear-stability criterion (39)-(40) at the relative equilibrium (21):\n"
                "all roots s^2 of both factors of (38) real and negative.  Assumes m, Ixx, Iyy,\n"

@@ -11,6 +11,89 @@
 
 #include "wang_gui_xu.h"
 
+/*
+ * Double-double arithmetic (value = hi + lo, |lo| <= ulp(hi)/2), used by kernels that
+ * evaluate nearly-cancelling polynomials; see derive/core/doubledouble.py.  Error-free
+ * transformations of Knuth (two_sum) and Veltkamp/Dekker (split, two_prod); add, mul and div
+ * as in the QD library (Hida, Li, Bailey 2001).  No FMA: compile with -ffp-contract=off (and
+ * never with -ffast-math, which would delete the error terms).
+ */
+typedef struct { double hi, lo; } wgx_dd;
+
+static inline wgx_dd wgx_dd_quick_two_sum(double a, double b)
+{
+    wgx_dd r;
+    r.hi = a + b;
+    r.lo = b - (r.hi - a);
+    return r;
+}
+
+static inline wgx_dd wgx_dd_two_sum(double a, double b)
+{
+    wgx_dd r;
+    double bb;
+    r.hi = a + b;
+    bb = r.hi - a;
+    r.lo = (a - (r.hi - bb)) + (b - bb);
+    return r;
+}
+
+static inline wgx_dd wgx_dd_two_prod(double a, double b)
+{
+    const double ta = 134217729.0*a, tb = 134217729.0*b;    /* 2^27 + 1 */
+    const double ah = ta - (ta - a), al = a - ah;
+    const double bh = tb - (tb - b), bl = b - bh;
+    wgx_dd r;
+    r.hi = a*b;
+    r.lo = ((ah*bh - r.hi) + ah*bl + al*bh) + al*bl;
+    return r;
+}
+
+static inline wgx_dd wgx_dd_from(double a)
+{
+    wgx_dd r;
+    r.hi = a;
+    r.lo = 0.0;
+    return r;
+}
+
+static inline wgx_dd wgx_dd_add(wgx_dd a, wgx_dd b)
+{
+    wgx_dd s = wgx_dd_two_sum(a.hi, b.hi);
+    const wgx_dd t = wgx_dd_two_sum(a.lo, b.lo);
+    s = wgx_dd_quick_two_sum(s.hi, s.lo + t.hi);
+    return wgx_dd_quick_two_sum(s.hi, s.lo + t.lo);
+}
+
+static inline wgx_dd wgx_dd_mul(wgx_dd a, wgx_dd b)
+{
+    const wgx_dd p = wgx_dd_two_prod(a.hi, b.hi);
+    return wgx_dd_quick_two_sum(p.hi, p.lo + (a.hi*b.lo + a.lo*b.hi));
+}
+
+static inline wgx_dd wgx_dd_mul_d(wgx_dd a, double b)
+{
+    const wgx_dd p = wgx_dd_two_prod(a.hi, b);
+    return wgx_dd_quick_two_sum(p.hi, p.lo + a.lo*b);
+}
+
+static inline wgx_dd wgx_dd_neg(wgx_dd a)
+{
+    a.hi = -a.hi;
+    a.lo = -a.lo;
+    return a;
+}
+
+static inline wgx_dd wgx_dd_div(wgx_dd a, wgx_dd b)
+{
+    const double q1 = a.hi/b.hi;
+    const wgx_dd r1 = wgx_dd_add(a, wgx_dd_neg(wgx_dd_mul_d(b, q1)));
+    const double q2 = r1.hi/b.hi;
+    const wgx_dd r2 = wgx_dd_add(r1, wgx_dd_neg(wgx_dd_mul_d(b, q2)));
+    const double q3 = r2.hi/b.hi;
+    return wgx_dd_add(wgx_dd_quick_two_sum(q1, q2), wgx_dd_from(q3));
+}
+
 /* wgx:eq17; 17 operations. See wang_gui_xu.h. */
 static inline double wgx_omega_e_squared_impl(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz)
 {
@@ -117,45 +200,251 @@ void wgx_char_coeffs(double mu, double Omega, double Re, double eps, double m, d
     wgx_char_coeffs_impl(mu, Omega, Re, eps, m, Ixx, Iyy, Izz, out);
 }
 
-/* wgx:A.1-A.5, wgx:eq17, wgx:eq38; 210 operations. See wang_gui_xu.h. */
+/* wgx:A.1-A.5, wgx:eq17, wgx:eq38; 47 operations. See wang_gui_xu.h. */
 static inline void wgx_equilibrium_char_coeffs_impl(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])
 {
+    const wgx_dd dd0 = wgx_dd_from(1.0);
+    const wgx_dd dd1 = wgx_dd_from(Re);
+    const wgx_dd dd2 = wgx_dd_mul(dd1, dd1);
+    const wgx_dd dd3 = wgx_dd_div(dd0, dd2);
+    const wgx_dd dd4 = wgx_dd_from(m);
+    const wgx_dd dd5 = wgx_dd_div(dd3, dd4);
+    const wgx_dd dd6 = wgx_dd_from(Ixx);
+    const wgx_dd dd7 = wgx_dd_mul(dd6, dd5);
+    const wgx_dd dd8 = wgx_dd_from(Iyy);
+    const wgx_dd dd9 = wgx_dd_mul(dd8, dd5);
+    const wgx_dd dd10 = wgx_dd_from(Izz);
+    const wgx_dd dd11 = wgx_dd_mul(dd10, dd5);
+    const wgx_dd dd12 = wgx_dd_from(eps);
+    const wgx_dd dd13 = wgx_dd_div(dd12, dd2);
+    const wgx_dd dd14 = wgx_dd_mul_d(dd7, 6.0);
+    const wgx_dd dd15 = wgx_dd_mul(dd13, dd11);
+    const wgx_dd dd16 = wgx_dd_mul_d(dd15, 3.0);
+    const wgx_dd dd17 = wgx_dd_add(dd14, dd16);
+    const wgx_dd dd18 = wgx_dd_from(-6.0);
+    const wgx_dd dd19 = wgx_dd_mul_d(dd11, -3.0);
+    const wgx_dd dd20 = wgx_dd_add(dd18, dd19);
+    const wgx_dd dd21 = wgx_dd_mul(dd9, dd20);
+    const wgx_dd dd22 = wgx_dd_add(dd17, dd21);
+    const wgx_dd dd23 = wgx_dd_from(-2.0);
+    const wgx_dd dd24 = wgx_dd_mul_d(dd11, 3.0);
+    const wgx_dd dd25 = wgx_dd_add(dd23, dd24);
+    const wgx_dd dd26 = wgx_dd_mul(dd11, dd25);
+    const wgx_dd dd27 = wgx_dd_add(dd22, dd26);
+    const wgx_dd dd28 = wgx_dd_from(2.0);
+    const wgx_dd dd29 = wgx_dd_from(-3.0);
+    const wgx_dd dd30 = wgx_dd_mul_d(dd11, -15.0);
+    const wgx_dd dd31 = wgx_dd_add(dd29, dd30);
+    const wgx_dd dd32 = wgx_dd_mul(dd13, dd31);
+    const wgx_dd dd33 = wgx_dd_add(dd28, dd32);
+    const wgx_dd dd34 = wgx_dd_from(6.0);
+    const wgx_dd dd35 = wgx_dd_mul_d(dd11, 30.0);
+    const wgx_dd dd36 = wgx_dd_add(dd34, dd35);
+    const wgx_dd dd37 = wgx_dd_mul(dd7, dd36);
+    const wgx_dd dd38 = wgx_dd_add(dd33, dd37);
+    const wgx_dd dd39 = wgx_dd_mul(dd9, dd31);
+    const wgx_dd dd40 = wgx_dd_add(dd38, dd39);
+    const wgx_dd dd41 = wgx_dd_from(-9.0);
+    const wgx_dd dd42 = wgx_dd_add(dd41, dd30);
+    const wgx_dd dd43 = wgx_dd_mul(dd11, dd42);
+    const wgx_dd dd44 = wgx_dd_add(dd40, dd43);
+    const wgx_dd dd45 = wgx_dd_mul(dd11, dd11);
+    const wgx_dd dd46 = wgx_dd_mul_d(dd45, -3.0);
+    const wgx_dd dd47 = wgx_dd_mul(dd9, dd11);
+    const wgx_dd dd48 = wgx_dd_mul_d(dd47, 3.0);
+    const wgx_dd dd49 = wgx_dd_add(dd46, dd48);
+    const wgx_dd dd50 = wgx_dd_mul(dd13, dd49);
+    const wgx_dd dd51 = wgx_dd_mul_d(dd9, -15.0);
+    const wgx_dd dd52 = wgx_dd_add(dd51, dd24);
+    const wgx_dd dd53 = wgx_dd_mul(dd13, dd52);
+    const wgx_dd dd54 = wgx_dd_mul_d(dd9, 24.0);
+    const wgx_dd dd55 = wgx_dd_add(dd34, dd54);
+    const wgx_dd dd56 = wgx_dd_mul_d(dd11, -6.0);
+    const wgx_dd dd57 = wgx_dd_add(dd55, dd56);
+    const wgx_dd dd58 = wgx_dd_mul(dd7, dd57);
+    const wgx_dd dd59 = wgx_dd_add(dd53, dd58);
+    const wgx_dd dd60 = wgx_dd_mul_d(dd9, -9.0);
+    const wgx_dd dd61 = wgx_dd_add(dd18, dd60);
+    const wgx_dd dd62 = wgx_dd_mul_d(dd11, -18.0);
+    const wgx_dd dd63 = wgx_dd_add(dd61, dd62);
+    const wgx_dd dd64 = wgx_dd_mul(dd9, dd63);
+    const wgx_dd dd65 = wgx_dd_add(dd59, dd64);
+    const wgx_dd dd66 = wgx_dd_from(-4.0);
+    const wgx_dd dd67 = wgx_dd_mul_d(dd11, 9.0);
+    const wgx_dd dd68 = wgx_dd_add(dd66, dd67);
+    const wgx_dd dd69 = wgx_dd_mul(dd11, dd68);
+    const wgx_dd dd70 = wgx_dd_add(dd65, dd69);
+    const wgx_dd dd71 = wgx_dd_mul(dd7, dd70);
+    const wgx_dd dd72 = wgx_dd_add(dd50, dd71);
+    const wgx_dd dd73 = wgx_dd_mul_d(dd11, 2.0);
+    const wgx_dd dd74 = wgx_dd_add(dd73, dd48);
+    const wgx_dd dd75 = wgx_dd_mul(dd9, dd74);
+    const wgx_dd dd76 = wgx_dd_add(dd72, dd75);
+    const wgx_dd dd77 = wgx_dd_add(dd23, dd19);
+    const wgx_dd dd78 = wgx_dd_mul(dd45, dd77);
+    const wgx_dd dd79 = wgx_dd_add(dd76, dd78);
+    const wgx_dd dd80 = wgx_dd_mul_d(dd45, 36.0);
+    const wgx_dd dd81 = wgx_dd_mul_d(dd47, -36.0);
+    const wgx_dd dd82 = wgx_dd_add(dd80, dd81);
+    const wgx_dd dd83 = wgx_dd_mul(dd13, dd82);
+    const wgx_dd dd84 = wgx_dd_mul_d(dd47, -54.0);
+    const wgx_dd dd85 = wgx_dd_from(-54.0);
+    const wgx_dd dd86 = wgx_dd_add(dd85, dd62);
+    const wgx_dd dd87 = wgx_dd_mul(dd11, dd86);
+    const wgx_dd dd88 = wgx_dd_add(dd84, dd87);
+    const wgx_dd dd89 = wgx_dd_mul(dd9, dd88);
+    const wgx_dd dd90 = wgx_dd_add(dd83, dd89);
+    const wgx_dd dd91 = wgx_dd_from(54.0);
+    const wgx_dd dd92 = wgx_dd_mul_d(dd11, 72.0);
+    const wgx_dd dd93 = wgx_dd_add(dd91, dd92);
+    const wgx_dd dd94 = wgx_dd_mul(dd45, dd93);
+    const wgx_dd dd95 = wgx_dd_add(dd90, dd94);
+    const wgx_dd dd96 = wgx_dd_mul(dd13, dd95);
+    const wgx_dd dd97 = wgx_dd_mul_d(dd45, -198.0);
+    const wgx_dd dd98 = wgx_dd_mul_d(dd9, 63.0);
+    const wgx_dd dd99 = wgx_dd_mul_d(dd11, -36.0);
+    const wgx_dd dd100 = wgx_dd_add(dd98, dd99);
+    const wgx_dd dd101 = wgx_dd_mul(dd13, dd100);
+    const wgx_dd dd102 = wgx_dd_add(dd97, dd101);
+    const wgx_dd dd103 = wgx_dd_from(78.0);
+    const wgx_dd dd104 = wgx_dd_mul_d(dd9, 90.0);
+    const wgx_dd dd105 = wgx_dd_add(dd103, dd104);
+    const wgx_dd dd106 = wgx_dd_mul_d(dd11, 198.0);
+    const wgx_dd dd107 = wgx_dd_add(dd105, dd106);
+    const wgx_dd dd108 = wgx_dd_mul(dd9, dd107);
+    const wgx_dd dd109 = wgx_dd_add(dd102, dd108);
+    const wgx_dd dd110 = wgx_dd_mul(dd13, dd109);
+    const wgx_dd dd111 = wgx_dd_from(-12.0);
+    const wgx_dd dd112 = wgx_dd_mul_d(dd9, -216.0);
+    const wgx_dd dd113 = wgx_dd_add(dd85, dd112);
+    const wgx_dd dd114 = wgx_dd_mul_d(dd11, 126.0);
+    const wgx_dd dd115 = wgx_dd_add(dd113, dd114);
+    const wgx_dd dd116 = wgx_dd_mul(dd13, dd115);
+    const wgx_dd dd117 = wgx_dd_add(dd111, dd116);
+    const wgx_dd dd118 = wgx_dd_from(36.0);
+    const wgx_dd dd119 = wgx_dd_mul_d(dd9, 180.0);
+    const wgx_dd dd120 = wgx_dd_add(dd118, dd119);
+    const wgx_dd dd121 = wgx_dd_mul_d(dd11, -108.0);
+    const wgx_dd dd122 = wgx_dd_add(dd120, dd121);
+    const wgx_dd dd123 = wgx_dd_mul(dd7, dd122);
+    const wgx_dd dd124 = wgx_dd_add(dd117, dd123);
+    const wgx_dd dd125 = wgx_dd_from(-150.0);
+    const wgx_dd dd126 = wgx_dd_mul_d(dd9, -144.0);
+    const wgx_dd dd127 = wgx_dd_add(dd125, dd126);
+    const wgx_dd dd128 = wgx_dd_mul_d(dd11, -234.0);
+    const wgx_dd dd129 = wgx_dd_add(dd127, dd128);
+    const wgx_dd dd130 = wgx_dd_mul(dd9, dd129);
+    const wgx_dd dd131 = wgx_dd_add(dd124, dd130);
+    const wgx_dd dd132 = wgx_dd_from(42.0);
+    const wgx_dd dd133 = wgx_dd_mul_d(dd11, 234.0);
+    const wgx_dd dd134 = wgx_dd_add(dd132, dd133);
+    const wgx_dd dd135 = wgx_dd_mul(dd11, dd134);
+    const wgx_dd dd136 = wgx_dd_add(dd131, dd135);
+    const wgx_dd dd137 = wgx_dd_mul(dd7, dd136);
+    const wgx_dd dd138 = wgx_dd_add(dd110, dd137);
+    const wgx_dd dd139 = wgx_dd_from(24.0);
+    const wgx_dd dd140 = wgx_dd_mul_d(dd9, 27.0);
+    const wgx_dd dd141 = wgx_dd_add(dd91, dd140);
+    const wgx_dd dd142 = wgx_dd_mul_d(dd11, 162.0);
+    const wgx_dd dd143 = wgx_dd_add(dd141, dd142);
+    const wgx_dd dd144 = wgx_dd_mul(dd9, dd143);
+    const wgx_dd dd145 = wgx_dd_add(dd139, dd144);
+    const wgx_dd dd146 = wgx_dd_from(150.0);
+    const wgx_dd dd147 = wgx_dd_mul_d(dd11, 45.0);
+    const wgx_dd dd148 = wgx_dd_add(dd146, dd147);
+    const wgx_dd dd149 = wgx_dd_mul(dd11, dd148);
+    const wgx_dd dd150 = wgx_dd_add(dd145, dd149);
+    const wgx_dd dd151 = wgx_dd_mul(dd9, dd150);
+    const wgx_dd dd152 = wgx_dd_add(dd138, dd151);
+    const wgx_dd dd153 = wgx_dd_from(-8.0);
+    const wgx_dd dd154 = wgx_dd_from(-132.0);
+    const wgx_dd dd155 = wgx_dd_mul_d(dd11, -162.0);
+    const wgx_dd dd156 = wgx_dd_add(dd154, dd155);
+    const wgx_dd dd157 = wgx_dd_mul(dd11, dd156);
+    const wgx_dd dd158 = wgx_dd_add(dd153, dd157);
+    const wgx_dd dd159 = wgx_dd_mul(dd11, dd158);
+    const wgx_dd dd160 = wgx_dd_add(dd152, dd159);
+    const wgx_dd dd161 = wgx_dd_mul(dd7, dd160);
+    const wgx_dd dd162 = wgx_dd_add(dd96, dd161);
+    const wgx_dd dd163 = wgx_dd_mul_d(dd47, -18.0);
+    const wgx_dd dd164 = wgx_dd_from(-42.0);
+    const wgx_dd dd165 = wgx_dd_add(dd164, dd99);
+    const wgx_dd dd166 = wgx_dd_mul(dd11, dd165);
+    const wgx_dd dd167 = wgx_dd_add(dd163, dd166);
+    const wgx_dd dd168 = wgx_dd_mul(dd9, dd167);
+    const wgx_dd dd169 = wgx_dd_from(-20.0);
+    const wgx_dd dd170 = wgx_dd_mul_d(dd11, 18.0);
+    const wgx_dd dd171 = wgx_dd_add(dd111, dd170);
+    const wgx_dd dd172 = wgx_dd_mul(dd11, dd171);
+    const wgx_dd dd173 = wgx_dd_add(dd169, dd172);
+    const wgx_dd dd174 = wgx_dd_mul(dd11, dd173);
+    const wgx_dd dd175 = wgx_dd_add(dd168, dd174);
+    const wgx_dd dd176 = wgx_dd_mul(dd9, dd175);
+    const wgx_dd dd177 = wgx_dd_add(dd162, dd176);
+    const wgx_dd dd178 = wgx_dd_from(20.0);
+    const wgx_dd dd179 = wgx_dd_mul_d(dd11, 36.0);
+    const wgx_dd dd180 = wgx_dd_add(dd91, dd179);
+    const wgx_dd dd181 = wgx_dd_mul(dd11, dd180);
+    const wgx_dd dd182 = wgx_dd_add(dd178, dd181);
+    const wgx_dd dd183 = wgx_dd_mul(dd45, dd182);
+    const wgx_dd dd184 = wgx_dd_add(dd177, dd183);
+    const wgx_dd dd185 = wgx_dd_mul_d(dd13, -3.0);
+    const wgx_dd dd186 = wgx_dd_add(dd23, dd185);
+    const wgx_dd dd187 = wgx_dd_add(dd186, dd14);
+    const wgx_dd dd188 = wgx_dd_mul_d(dd9, -3.0);
+    const wgx_dd dd189 = wgx_dd_add(dd187, dd188);
+    const wgx_dd dd190 = wgx_dd_add(dd189, dd19);
+    const wgx_dd dd191 = wgx_dd_from(16.0);
+    const wgx_dd dd192 = wgx_dd_mul_d(dd13, 27.0);
+    const wgx_dd dd193 = wgx_dd_add(dd103, dd192);
+    const wgx_dd dd194 = wgx_dd_mul_d(dd9, 36.0);
+    const wgx_dd dd195 = wgx_dd_add(dd193, dd194);
+    const wgx_dd dd196 = wgx_dd_mul_d(dd11, 54.0);
+    const wgx_dd dd197 = wgx_dd_add(dd195, dd196);
+    const wgx_dd dd198 = wgx_dd_mul(dd13, dd197);
+    const wgx_dd dd199 = wgx_dd_add(dd191, dd198);
+    const wgx_dd dd200 = wgx_dd_from(-72.0);
+    const wgx_dd dd201 = wgx_dd_mul_d(dd13, -90.0);
+    const wgx_dd dd202 = wgx_dd_add(dd200, dd201);
+    const wgx_dd dd203 = wgx_dd_mul_d(dd7, 72.0);
+    const wgx_dd dd204 = wgx_dd_add(dd202, dd203);
+    const wgx_dd dd205 = wgx_dd_mul_d(dd9, -54.0);
+    const wgx_dd dd206 = wgx_dd_add(dd204, dd205);
+    const wgx_dd dd207 = wgx_dd_mul_d(dd11, -90.0);
+    const wgx_dd dd208 = wgx_dd_add(dd206, dd207);
+    const wgx_dd dd209 = wgx_dd_mul(dd7, dd208);
+    const wgx_dd dd210 = wgx_dd_add(dd199, dd209);
+    const wgx_dd dd211 = wgx_dd_from(30.0);
+    const wgx_dd dd212 = wgx_dd_mul_d(dd9, 9.0);
+    const wgx_dd dd213 = wgx_dd_add(dd211, dd212);
+    const wgx_dd dd214 = wgx_dd_add(dd213, dd179);
+    const wgx_dd dd215 = wgx_dd_mul(dd9, dd214);
+    const wgx_dd dd216 = wgx_dd_add(dd210, dd215);
+    const wgx_dd dd217 = wgx_dd_mul_d(dd11, 27.0);
+    const wgx_dd dd218 = wgx_dd_add(dd132, dd217);
+    const wgx_dd dd219 = wgx_dd_mul(dd11, dd218);
+    const wgx_dd dd220 = wgx_dd_add(dd216, dd219);
+    const double F0 = dd27.hi;  /* evaluated in double-double */
+    const double F1 = dd44.hi;  /* evaluated in double-double */
+    const double F2 = dd79.hi;  /* evaluated in double-double */
+    const double F3 = dd184.hi;  /* evaluated in double-double */
+    const double F4 = dd190.hi;  /* evaluated in double-double */
+    const double F5 = dd220.hi;  /* evaluated in double-double */
     const double n2 = mu/(Re*Re*Re);
     const double L2inv = 1.0/((Re*Re)*m);
     const double ix = Ixx*L2inv;
     const double iy = Iyy*L2inv;
     const double iz = Izz*L2inv;
-    const double e = eps/(Re*Re);
-    const double t0 = 6.0*ix;
-    const double t1 = 3.0*iz;
-    const double t2 = e*t1;
-    const double t3 = 3.0*iy;
-    const double t4 = t1 - 2.0;
-    const double t5 = (1.0/2.0)*n2;
-    const double t6 = Izz*(m*m)/iz;
-    const double t7 = (n2*n2);
-    const double t8 = 5.0*iz;
-    const double t9 = t8 + 1.0;
-    const double t10 = 3.0*e;
-    const double t11 = t3 + 2.0;
-    const double t12 = -iz;
-    const double t13 = iy + t12;
-    const double t14 = (iz*iz);
-    const double t15 = 9.0*iz;
-    const double t16 = 5.0*iy;
-    const double t17 = 6.0*iz;
-    const double t18 = Ixx*Iyy*m/(ix*iy);
-    const double t19 = 2.0*iz;
-    const double t20 = 4.0*iz;
-    const double t21 = 18.0*iz;
-    const double t22 = 39.0*iz;
-    const double t23 = 12.0*iy;
-    const double t24 = -Izz;
-    out[0] = -t5*t6*(iz*t4 + t0 + t2 - t3*(iz + 2.0));  /* A2 */
-    out[1] = (3.0/2.0)*L2inv*t6*t7*(Ixx - Iyy)*(-t0*t9 + t1*(t8 + 3.0) + t10*t9 + t3*t9 - 2.0);  /* A0 */
-    out[2] = -t18*t5*(-ix*(-iz*(t15 - 4.0) - t0*(4.0*iy + t12 + 1.0) + t10*(t12 + t16) + t3*(t11 + t17)) + iy*iz*t11 + t13*t2 - t14*(t1 + 2.0));  /* B4 */
-    out[3] = (1.0/4.0)*t18*t7*(-e*t21*(2.0*e*t13 + iy*(iz + t3 + 3.0) - iz*(t20 + 3.0)) + ix*(-t0*(iy*(24.0*iy + t22 + 25.0) - iz*(t22 + 7.0) - t0*(-t1 + t16 + 1.0) + t10*(-7.0*iz + t23 + 3.0) + 2.0) + t10*(2.0*iy*(15.0*iy + 33.0*iz + 13.0) + t10*(7.0*iy - t20) - 66.0*t14) - t19*(t1*(27.0*iz + 22.0) + 4.0) + t3*(9.0*iy*(iy + t17 + 2.0) + t8*(t1 + 10.0) + 8.0)) - iy*t19*(-t1*t4 + t3*(t17 + t3 + 7.0) + 10.0) + 2.0*t14*(t15*(t19 + 3.0) + 10.0));  /* B2 */
-    out[4] = (1.0/8.0)*(L2inv*L2inv)*(n2*n2*n2)*t18*(Ixx + t24)*(Iyy + t24)*(3.0*L2inv*(-2.0*Ixx + Iyy + Izz) + t10 + 2.0)*(-18.0*ix*(5.0*e - 4.0*ix + t3 + t8 + 4.0) + t1*(t15 + 14.0) + t10*(9.0*e + t21 + t23 + 26.0) + t3*(12.0*iz + t3 + 10.0) + 16.0);  /* B0 */
+    const double t0 = (1.0/2.0)*n2;
+    const double t1 = Izz*(m*m)/iz;
+    const double t2 = (n2*n2);
+    const double t3 = Ixx*Iyy*m/(ix*iy);
+    const double t4 = -Izz;
+    out[0] = -F0*t0*t1;  /* A2 */
+    out[1] = -3.0/2.0*F1*L2inv*t1*t2*(Ixx - Iyy);  /* A0 */
+    out[2] = -F2*t0*t3;  /* B4 */
+    out[3] = (1.0/4.0)*F3*t2*t3;  /* B2 */
+    out[4] = -1.0/8.0*F4*F5*(L2inv*L2inv)*(n2*n2*n2)*t3*(Ixx + t4)*(Iyy + t4);  /* B0 */
 }
 
 void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5])

@@ -56,7 +56,9 @@ void wgx_char_coeffs(double mu, double Omega, double Re, double eps, double m, d
 
 /*
  * wgx_equilibrium_char_coeffs: A2, A0, B4, B2, B0 of (38) at the relative equilibrium, Omega_e eliminated through
- * (17) symbolically; nondimensional factored form, accurate to ~1e-13 relative.
+ * (17) symbolically; nondimensional factored form.  The factors that can cancel
+ * (of A2, B4, B2) are evaluated in double-double arithmetic, the rest in double:
+ * accurate to a few units of 1e-16 relative (tests/test_accuracy_wgx.py).
  *
  *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
  *   Re: orbit radius of the relative equilibrium [m]
@@ -70,7 +72,7 @@ void wgx_char_coeffs(double mu, double Omega, double Re, double eps, double m, d
  *   out[2] = B4: B4 of (38) [kg^3 m^4 s^-2]
  *   out[3] = B2: B2 of (38) [kg^3 m^4 s^-4]
  *   out[4] = B0: B0 of (38) [kg^3 m^4 s^-6]
- * Implements: wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 210.
+ * Implements: wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 47.
  */
 void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5]);
 

@@ -14,6 +14,64 @@ import numpy as np
 __all__ = ["omega_e_squared", "char_coeffs", "equilibrium_char_coeffs", "linearly_stable", "stable_from_coeffs", "classical_stable", "lagrange_region", "debra_delp_region", "system_matrix", "linearisation_matrix"]
 
 
+# Double-double arithmetic on numpy arrays (value = hi + lo), the same operations in the same
+# order as the C kernels (see derive/core/doubledouble.py): Knuth two_sum, Veltkamp/Dekker
+# split and two_prod, QD-library add, mul and div.  A dd value is a tuple (hi, lo).
+
+def _dd_quick_two_sum(a, b):
+    s = a + b
+    return s, b - (s - a)
+
+
+def _dd_two_sum(a, b):
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+def _dd_two_prod(a, b):
+    ta = 134217729.0*a
+    tb = 134217729.0*b
+    ah = ta - (ta - a)
+    al = a - ah
+    bh = tb - (tb - b)
+    bl = b - bh
+    p = a*b
+    return p, ((ah*bh - p) + ah*bl + al*bh) + al*bl
+
+
+def _dd_from(a):
+    return a, 0.0*a
+
+
+def _dd_add(a, b):
+    s, e = _dd_two_sum(a[0], b[0])
+    t, f = _dd_two_sum(a[1], b[1])
+    s, e = _dd_quick_two_sum(s, e + t)
+    return _dd_quick_two_sum(s, e + f)
+
+
+def _dd_mul(a, b):
+    p, e = _dd_two_prod(a[0], b[0])
+    return _dd_quick_two_sum(p, e + (a[0]*b[1] + a[1]*b[0]))
+
+
+def _dd_mul_d(a, b):
+    p, e = _dd_two_prod(a[0], b)
+    return _dd_quick_two_sum(p, e + a[1]*b)
+
+
+def _dd_div(a, b):
+    q1 = a[0]/b[0]
+    p = _dd_mul_d(b, q1)
+    r1 = _dd_add(a, (-p[0], -p[1]))
+    q2 = r1[0]/b[0]
+    p = _dd_mul_d(b, q2)
+    r2 = _dd_add(r1, (-p[0], -p[1]))
+    q3 = r2[0]/b[0]
+    return _dd_add(_dd_quick_two_sum(q1, q2), _dd_from(q3))
+
+
 def omega_e_squared(mu, Re, eps, m, Ixx, Iyy, Izz):
     """Omega_e^2 at the relative equilibrium (21) with R_e along body axis i, Eq. (17).
 
@@ -161,7 +219,9 @@ def char_coeffs(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
 
 def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
     """A2, A0, B4, B2, B0 of (38) at the relative equilibrium, Omega_e eliminated through
-    (17) symbolically; nondimensional factored form, accurate to ~1e-13 relative.
+    (17) symbolically; nondimensional factored form.  The factors that can cancel
+    (of A2, B4, B2) are evaluated in double-double arithmetic, the rest in double:
+    accurate to a few units of 1e-16 relative (tests/test_accuracy_wgx.py).
 
     Parameters
     ----------
@@ -181,7 +241,7 @@ def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
     B2 : B2 of (38) [kg^3 m^4 s^-4]
     B0 : B0 of (38) [kg^3 m^4 s^-6]
 
-    Implements wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 210.
+    Implements wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 47.
     """
     mu = np.asarray(mu, dtype=float)
     Re = np.asarray(Re, dtype=float)
@@ -190,38 +250,244 @@ def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
     Ixx = np.asarray(Ixx, dtype=float)
     Iyy = np.asarray(Iyy, dtype=float)
     Izz = np.asarray(Izz, dtype=float)
+    dd0 = _dd_from(1.0)
+    dd1 = _dd_from(Re)
+    dd2 = _dd_mul(dd1, dd1)
+    dd3 = _dd_div(dd0, dd2)
+    dd4 = _dd_from(m)
+    dd5 = _dd_div(dd3, dd4)
+    dd6 = _dd_from(Ixx)
+    dd7 = _dd_mul(dd6, dd5)
+    dd8 = _dd_from(Iyy)
+    dd9 = _dd_mul(dd8, dd5)
+    dd10 = _dd_from(Izz)
+    dd11 = _dd_mul(dd10, dd5)
+    dd12 = _dd_from(eps)
+    dd13 = _dd_div(dd12, dd2)
+    dd14 = _dd_mul_d(dd7, 6.0)
+    dd15 = _dd_mul(dd13, dd11)
+    dd16 = _dd_mul_d(dd15, 3.0)
+    dd17 = _dd_add(dd14, dd16)
+    dd18 = _dd_from(-6.0)
+    dd19 = _dd_mul_d(dd11, -3.0)
+    dd20 = _dd_add(dd18, dd19)
+    dd21 = _dd_mul(dd9, dd20)
+    dd22 = _dd_add(dd17, dd21)
+    dd23 = _dd_from(-2.0)
+    dd24 = _dd_mul_d(dd11, 3.0)
+    dd25 = _dd_add(dd23, dd24)
+    dd26 = _dd_mul(dd11, dd25)
+    dd27 = _dd_add(dd22, dd26)
+    dd28 = _dd_from(2.0)
+    dd29 = _dd_from(-3.0)
+    dd30 = _dd_mul_d(dd11, -15.0)
+    dd31 = _dd_add(dd29, dd30)
+    dd32 = _dd_mul(dd13, dd31)
+    dd33 = _dd_add(dd28, dd32)
+    dd34 = _dd_from(6.0)
+    dd35 = _dd_mul_d(dd11, 30.0)
+    dd36 = _dd_add(dd34, dd35)
+    dd37 = _dd_mul(dd7, dd36)
+    dd38 = _dd_add(dd33, dd37)
+    dd39 = _dd_mul(dd9, dd31)
+    dd40 = _dd_add(dd38, dd39)
+    dd41 = _dd_from(-9.0)
+    dd42 = _dd_add(dd41, dd30)
+    dd43 = _dd_mul(dd11, dd42)
+    dd44 = _dd_add(dd40, dd43)
+    dd45 = _dd_mul(dd11, dd11)
+    dd46 = _dd_mul_d(dd45, -3.0)
+    dd47 = _dd_mul(dd9, dd11)
+    dd48 = _dd_mul_d(dd47, 3.0)
+    dd49 = _dd_add(dd46, dd48)
+    dd50 = _dd_mul(dd13, dd49)
+    dd51 = _dd_mul_d(dd9, -15.0)
+    dd52 = _dd_add(dd51, dd24)
+    dd53 = _dd_mul(dd13, dd52)
+    dd54 = _dd_mul_d(dd9, 24.0)
+    dd55 = _dd_add(dd34, dd54)
+    dd56 = _dd_mul_d(dd11, -6.0)
+    dd57 = _dd_add(dd55, dd56)
+    dd58 = _dd_mul(dd7, dd57)
+    dd59 = _dd_add(dd53, dd58)
+    dd60 = _dd_mul_d(dd9, -9.0)
+    dd61 = _dd_add(dd18, dd60)
+    dd62 = _dd_mul_d(dd11, -18.0)
+    dd63 = _dd_add(dd61, dd62)
+    dd64 = _dd_mul(dd9, dd63)
+    dd65 = _dd_add(dd59, dd64)
+    dd66 = _dd_from(-4.0)
+    dd67 = _dd_mul_d(dd11, 9.0)
+    dd68 = _dd_add(dd66, dd67)
+    dd69 = _dd_mul(dd11, dd68)
+    dd70 = _dd_add(dd65, dd69)
+    dd71 = _dd_mul(dd7, dd70)
+    dd72 = _dd_add(dd50, dd71)
+    dd73 = _dd_mul_d(dd11, 2.0)
+    dd74 = _dd_add(dd73, dd48)
+    dd75 = _dd_mul(dd9, dd74)
+    dd76 = _dd_add(dd72, dd75)
+    dd77 = _dd_add(dd23, dd19)
+    dd78 = _dd_mul(dd45, dd77)
+    dd79 = _dd_add(dd76, dd78)
+    dd80 = _dd_mul_d(dd45, 36.0)
+    dd81 = _dd_mul_d(dd47, -36.0)
+    dd82 = _dd_add(dd80, dd81)
+    dd83 = _dd_mul(dd13, dd82)
+    dd84 = _dd_mul_d(dd47, -54.0)
+    dd85 = _dd_from(-54.0)
+    dd86 = _dd_add(dd85, dd62)
+    dd87 = _dd_mul(dd11, dd86)
+    dd88 = _dd_add(dd84, dd87)
+    dd89 = _dd_mul(dd9, dd88)
+    dd90 = _dd_add(dd83, dd89)
+    dd91 = _dd_from(54.0)
+    dd92 = _dd_mul_d(dd11, 72.0)
+    dd93 = _dd_add(dd91, dd92)
+    dd94 = _dd_mul(dd45, dd93)
+    dd95 = _dd_add(dd90, dd94)
+    dd96 = _dd_mul(dd13, dd95)
+    dd97 = _dd_mul_d(dd45, -198.0)
+    dd98 = _dd_mul_d(dd9, 63.0)
+    dd99 = _dd_mul_d(dd11, -36.0)
+    dd100 = _dd_add(dd98, dd99)
+    dd101 = _dd_mul(dd13, dd100)
+    dd102 = _dd_add(dd97, dd101)
+    dd103 = _dd_from(78.0)
+    dd104 = _dd_mul_d(dd9, 90.0)
+    dd105 = _dd_add(dd103, dd104)
+    dd106 = _dd_mul_d(dd11, 198.0)
+    dd107 = _dd_add(dd105, dd106)
+    dd108 = _dd_mul(dd9, dd107)
+    dd109 = _dd_add(dd102, dd108)
+    dd110 = _dd_mul(dd13, dd109)
+    dd111 = _dd_from(-12.0)
+    dd112 = _dd_mul_d(dd9, -216.0)
+    dd113 = _dd_add(dd85, dd112)
+    dd114 = _dd_mul_d(dd11, 126.0)
+    dd115 = _dd_add(dd113, dd114)
+    dd116 = _dd_mul(dd13, dd115)
+    dd117 = _dd_add(dd111, dd116)
+    dd118 = _dd_from(36.0)
+    dd119 = _dd_mul_d(dd9, 180.0)
+    dd120 = _dd_add(dd118, dd119)
+    dd121 = _dd_mul_d(dd11, -108.0)
+    dd122 = _dd_add(dd120, dd121)
+    dd123 = _dd_mul(dd7, dd122)
+    dd124 = _dd_add(dd117, dd123)
+    dd125 = _dd_from(-150.0)
+    dd126 = _dd_mul_d(dd9, -144.0)
+    dd127 = _dd_add(dd125, dd126)
+    dd128 = _dd_mul_d(dd11, -234.0)
+    dd129 = _dd_add(dd127, dd128)
+    dd130 = _dd_mul(dd9, dd129)
+    dd131 = _dd_add(dd124, dd130)
+    dd132 = _dd_from(42.0)
+    dd133 = _dd_mul_d(dd11, 234.0)
+    dd134 = _dd_add(dd132, dd133)
+    dd135 = _dd_mul(dd11, dd134)
+    dd136 = _dd_add(dd131, dd135)
+    dd137 = _dd_mul(dd7, dd136)
+    dd138 = _dd_add(dd110, dd137)
+    dd139 = _dd_from(24.0)
+    dd140 = _dd_mul_d(dd9, 27.0)
+    dd141 = _dd_add(dd91, dd140)
+    dd142 = _dd_mul_d(dd11, 162.0)
+    dd143 = _dd_add(dd141, dd142)
+    dd144 = _dd_mul(dd9, dd143)
+    dd145 = _dd_add(dd139, dd144)
+    dd146 = _dd_from(150.0)
+    dd147 = _dd_mul_d(dd11, 45.0)
+    dd148 = _dd_add(dd146, dd147)
+    dd149 = _dd_mul(dd11, dd148)
+    dd150 = _dd_add(dd145, dd149)
+    dd151 = _dd_mul(dd9, dd150)
+    dd152 = _dd_add(dd138, dd151)
+    dd153 = _dd_from(-8.0)
+    dd154 = _dd_from(-132.0)
+    dd155 = _dd_mul_d(dd11, -162.0)
+    dd156 = _dd_add(dd154, dd155)
+    dd157 = _dd_mul(dd11, dd156)
+    dd158 = _dd_add(dd153, dd157)
+    dd159 = _dd_mul(dd11, dd158)
+    dd160 = _dd_add(dd152, dd159)
+    dd161 = _dd_mul(dd7, dd160)
+    dd162 = _dd_add(dd96, dd161)
+    dd163 = _dd_mul_d(dd47, -18.0)
+    dd164 = _dd_from(-42.0)
+    dd165 = _dd_add(dd164, dd99)
+    dd166 = _dd_mul(dd11, dd165)
+    dd167 = _dd_add(dd163, dd166)
+    dd168 = _dd_mul(dd9, dd167)
+    dd169 = _dd_from(-20.0)
+    dd170 = _dd_mul_d(dd11, 18.0)
+    dd171 = _dd_add(dd111, dd170)
+    dd172 = _dd_mul(dd11, dd171)
+    dd173 = _dd_add(dd169, dd172)
+    dd174 = _dd_mul(dd11, dd173)
+    dd175 = _dd_add(dd168, dd174)
+    dd176 = _dd_mul(dd9, dd175)
+    dd177 = _dd_add(dd162, dd176)
+    dd178 = _dd_from(20.0)
+    dd179 = _dd_mul_d(dd11, 36.0)
+    dd180 = _dd_add(dd91, dd179)
+    dd181 = _dd_mul(dd11, dd180)
+    dd182 = _dd_add(dd178, dd181)
+    dd183 = _dd_mul(dd45, dd182)
+    dd184 = _dd_add(dd177, dd183)
+    dd185 = _dd_mul_d(dd13, -3.0)
+    dd186 = _dd_add(dd23, dd185)
+    dd187 = _dd_add(dd186, dd14)
+    dd188 = _dd_mul_d(dd9, -3.0)
+    dd189 = _dd_add(dd187, dd188)
+    dd190 = _dd_add(dd189, dd19)
+    dd191 = _dd_from(16.0)
+    dd192 = _dd_mul_d(dd13, 27.0)
+    dd193 = _dd_add(dd103, dd192)
+    dd194 = _dd_mul_d(dd9, 36.0)
+    dd195 = _dd_add(dd193, dd194)
+    dd196 = _dd_mul_d(dd11, 54.0)
+    dd197 = _dd_add(dd195, dd196)
+    dd198 = _dd_mul(dd13, dd197)
+    dd199 = _dd_add(dd191, dd198)
+    dd200 = _dd_from(-72.0)
+    dd201 = _dd_mul_d(dd13, -90.0)
+    dd202 = _dd_add(dd200, dd201)
+    dd203 = _dd_mul_d(dd7, 72.0)
+    dd204 = _dd_add(dd202, dd203)
+    dd205 = _dd_mul_d(dd9, -54.0)
+    dd206 = _dd_add(dd204, dd205)
+    dd207 = _dd_mul_d(dd11, -90.0)
+    dd208 = _dd_add(dd206, dd207)
+    dd209 = _dd_mul(dd7, dd208)
+    dd210 = _dd_add(dd199, dd209)
+    dd211 = _dd_from(30.0)
+    dd212 = _dd_mul_d(dd9, 9.0)
+    dd213 = _dd_add(dd211, dd212)
+    dd214 = _dd_add(dd213, dd179)
+    dd215 = _dd_mul(dd9, dd214)
+    dd216 = _dd_add(dd210, dd215)
+    dd217 = _dd_mul_d(dd11, 27.0)
+    dd218 = _dd_add(dd132, dd217)
+    dd219 = _dd_mul(dd11, dd218)
+    dd220 = _dd_add(dd216, dd219)
+    F0 = dd27[0]  # evaluated in double-double
+    F1 = dd44[0]  # evaluated in double-double
+    F2 = dd79[0]  # evaluated in double-double
+    F3 = dd184[0]  # evaluated in double-double
+    F4 = dd190[0]  # evaluated in double-double
+    F5 = dd220[0]  # evaluated in double-double
     n2 = mu/(Re*Re*Re)
     L2inv = 1.0/((Re*Re)*m)
     ix = Ixx*L2inv
     iy = Iyy*L2inv
     iz = Izz*L2inv
-    e = eps/(Re*Re)
-    t0 = 6.0*ix
-    t1 = 3.0*iz
-    t2 = e*t1
-    t3 = 3.0*iy
-    t4 = t1 - 2.0
-    t5 = (1.0/2.0)*n2
-    t6 = Izz*(m*m)/iz
-    t7 = (n2*n2)
-    t8 = 5.0*iz
-    t9 = t8 + 1.0
-    t10 = 3.0*e
-    t11 = t3 + 2.0
-    t12 = -iz
-    t13 = iy + t12
-    t14 = (iz*iz)
-    t15 = 9.0*iz
-    t16 = 5.0*iy
-    t17 = 6.0*iz
-    t18 = Ixx*Iyy*m/(ix*iy)
-    t19 = 2.0*iz
-    t20 = 4.0*iz
-    t21 = 18.0*iz
-    t22 = 39.0*iz
-    t23 = 12.0*iy
-    t24 = -Izz
-    return (-t5*t6*(iz*t4 + t0 + t2 - t3*(iz + 2.0)), (3.0/2.0)*L2inv*t6*t7*(Ixx - Iyy)*(-t0*t9 + t1*(t8 + 3.0) + t10*t9 + t3*t9 - 2.0), -t18*t5*(-ix*(-iz*(t15 - 4.0) - t0*(4.0*iy + t12 + 1.0) + t10*(t12 + t16) + t3*(t11 + t17)) + iy*iz*t11 + t13*t2 - t14*(t1 + 2.0)), (1.0/4.0)*t18*t7*(-e*t21*(2.0*e*t13 + iy*(iz + t3 + 3.0) - iz*(t20 + 3.0)) + ix*(-t0*(iy*(24.0*iy + t22 + 25.0) - iz*(t22 + 7.0) - t0*(-t1 + t16 + 1.0) + t10*(-7.0*iz + t23 + 3.0) + 2.0) + t10*(2.0*iy*(15.0*iy + 33.0*iz + 13.0) + t10*(7.0*iy - t20) - 66.0*t14) - t19*(t1*(27.0*iz + 22.0) + 4.0) + t3*(9.0*iy*(iy + t17 + 2.0) + t8*(t1 + 10.0) + 8.0)) - iy*t19*(-t1*t4 + t3*(t17 + t3 + 7.0) + 10.0) + 2.0*t14*(t15*(t19 + 3.0) + 10.0)), (1.0/8.0)*(L2inv*L2inv)*(n2*n2*n2)*t18*(Ixx + t24)*(Iyy + t24)*(3.0*L2inv*(-2.0*Ixx + Iyy + Izz) + t10 + 2.0)*(-18.0*ix*(5.0*e - 4.0*ix + t3 + t8 + 4.0) + t1*(t15 + 14.0) + t10*(9.0*e + t21 + t23 + 26.0) + t3*(12.0*iz + t3 + 10.0) + 16.0))
+    t0 = (1.0/2.0)*n2
+    t1 = Izz*(m*m)/iz
+    t2 = (n2*n2)
+    t3 = Ixx*Iyy*m/(ix*iy)
+    t4 = -Izz
+    return (-F0*t0*t1, -3.0/2.0*F1*L2inv*t1*t2*(Ixx - Iyy), -F2*t0*t3, (1.0/4.0)*F3*t2*t3, -1.0/8.0*F4*F5*(L2inv*L2inv)*(n2*n2*n2)*t3*(Ixx + t4)*(Iyy + t4))
 
 def linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz):
     """Linear-stability criterion (39)-(40) at the relative equilibrium (21):
