@@ -72,7 +72,7 @@ void wgx_char_coeffs(double mu, double Omega, double Re, double eps, double m, d
  *   out[2] = B4: B4 of (38) [kg^3 m^4 s^-2]
  *   out[3] = B2: B2 of (38) [kg^3 m^4 s^-4]
  *   out[4] = B0: B0 of (38) [kg^3 m^4 s^-6]
- * Implements: wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 47.
+ * Implements: wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 47 (+ 221 double-double operations).
  */
 void wgx_equilibrium_char_coeffs(double mu, double Re, double eps, double m, double Ixx, double Iyy, double Izz, double out[5]);
 

@@ -241,7 +241,7 @@ def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
     B2 : B2 of (38) [kg^3 m^4 s^-4]
     B0 : B0 of (38) [kg^3 m^4 s^-6]
 
-    Implements wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 47.
+    Implements wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 47 (+ 221 double-double operations).
     """
     mu = np.asarray(mu, dtype=float)
     Re = np.asarray(Re, dtype=float)
