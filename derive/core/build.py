@@ -35,8 +35,14 @@ def input_files(root=ROOT):
     return files
 
 
+#: environment variables that change the output (their values are part of the input hash)
+OPTION_VARIABLES = ("BE_ORDER",)
+
+
 def input_hash(root=ROOT):
     h = hashlib.sha256()
+    for var in OPTION_VARIABLES:
+        h.update(f"{var}={os.environ.get(var, '').strip()}".encode() + b"\0")
     for p in input_files(root):
         h.update(str(p.relative_to(root)).encode() + b"\0" + p.read_bytes() + b"\0")
     return h.hexdigest()
@@ -79,6 +85,7 @@ class Progress:
 
 def generate(progress):
     """Run all papers; return {relative path: text} (MANIFEST excluded)."""
+    from ..barkin_elipe import build as be_build
     from ..wgx import build as wgx_build
     from . import report
     from .codegen import render_kernels, template_environment
@@ -86,7 +93,7 @@ def generate(progress):
     env = template_environment(ROOT / "templates")
     versions = tool_versions()
     files, papers = {}, []
-    for paper_build in (wgx_build,):
+    for paper_build in (wgx_build, be_build):
         out = paper_build.build(progress)
         header = dict(out.header_info, tool_versions=", ".join(f"{k} {v}" for k, v in versions.items()))
         progress(f"{out.key}: rendering {len(out.kernels)} kernels")

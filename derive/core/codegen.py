@@ -95,6 +95,10 @@ class PythonPrinter(_KernelPrinterMixin, NumPyPrinter):
 class Arg:
     name: str
     doc: str          # meaning and units
+    components: tuple = ()   # packed array argument: names of its entries, in order
+
+    def c_param(self):
+        return f"const double {self.name}[{len(self.components)}]" if self.components else f"double {self.name}"
 
 
 @dataclasses.dataclass
@@ -160,6 +164,9 @@ def render_kernels(kernels, *, template_env, module, prefix, header_info):
         assignments, reduced, ops = k.body()
         used = set().union(*[e.free_symbols for _, e in assignments], *[e.free_symbols for e in reduced])
         used_names = {str(u) for u in used} | (k.dd.used_args() if k.dd is not None else set())
+        unpack = [(a.name, i, comp) for a in k.args for i, comp in enumerate(a.components)
+                  if comp in used_names]
+        used_names |= {a.name for a in k.args if any(u[0] == a.name for u in unpack)}
         dd_ops = list(k.dd.ops) if k.dd is not None else []
         dd_outputs = [(str(sym), name) for sym, name in k.dd.outputs] if k.dd is not None else []
         items.append({
@@ -173,6 +180,8 @@ def render_kernels(kernels, *, template_env, module, prefix, header_info):
             "py_outputs": [(name, pprint.doprint(e), doc) for (name, _, doc), e in zip(k.outputs, reduced)],
             "c_conditions": [cprint.doprint(c) for c in _conjuncts(reduced[0])] if k.kind == "bool" else [],
             "dd_ops": dd_ops,
+            "unpack": unpack,
+            "c_params": ", ".join(a.c_param() for a in k.args),
             "dd_outputs": dd_outputs,
         })
     ctx = dict(module=module, prefix=prefix, items=items,
