@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["load_python", "load_c", "CKernels", "find_c_compiler", "REPO_ROOT"]
+__all__ = ["load_python", "load_c", "load_c_library", "build_c", "CKernels", "find_c_compiler", "REPO_ROOT"]
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
@@ -186,7 +186,18 @@ class CKernels:
 
 def load_c(name: str = "wang_gui_xu", *, generated_dir=None, build_dir=None,
            verbose: bool = False) -> CKernels:
-    """Compile ``generated/c/<name>.c`` (if not cached) and return a ``CKernels`` object.
+    """Compile ``generated/c/<name>.c`` (if not cached, see build_c) and return a ``CKernels``
+    object (the typed front end of the WGX kernels)."""
+    return CKernels(build_c(name, generated_dir=generated_dir, build_dir=build_dir, verbose=verbose))
+
+
+def load_c_library(name: str, *, generated_dir=None, build_dir=None, verbose: bool = False):
+    """Compile ``generated/c/<name>.c`` (if not cached) and return the raw ``ctypes.CDLL``."""
+    return ctypes.CDLL(str(build_c(name, generated_dir=generated_dir, build_dir=build_dir, verbose=verbose)))
+
+
+def build_c(name: str, *, generated_dir=None, build_dir=None, verbose: bool = False) -> Path:
+    """Compile ``generated/c/<name>.c`` (if not cached) into a shared object; returns its path.
 
     Compiler: $CC or ``cc``; flags ``-O3 -std=c99 -fPIC -shared -ffp-contract=off ... -lm``
     (CFLAGS), plus ``-march=native`` when the compiler accepts it (NATIVE_FLAGS).
@@ -229,4 +240,4 @@ def load_c(name: str = "wang_gui_xu", *, generated_dir=None, build_dir=None,
         finally:
             if os.path.exists(tmp):
                 os.unlink(tmp)
-    return CKernels(so)
+    return so

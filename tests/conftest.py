@@ -28,3 +28,18 @@ def wgx_entries():
     from derive.wgx import comparisons
     entries, _ = comparisons.entries(Progress(quiet=True))
     return {e.id: e for e in entries}
+
+
+@pytest.fixture(scope="session")
+def be_entries():
+    """The Barkin & Elipe registry entries, built and checked once per session."""
+    from derive.barkin_elipe import comparisons
+    from derive.core.build import Progress
+    entries, _ = comparisons.entries(Progress(quiet=True))
+    return {e.id: e for e in entries}
+
+
+@pytest.fixture(scope="session")
+def be_py():
+    from runtime.loader import load_python
+    return load_python("barkin_elipe")
