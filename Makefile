@@ -30,6 +30,7 @@ test: $(STAMP)
 
 figures: $(STAMP)
 	$(PY) -m runtime.figures --out build/figures
+	$(PY) -m runtime.be_figures --out build/figures
 
 bench: $(STAMP)
 	$(PY) -m runtime.bench
