@@ -34,6 +34,7 @@ figures: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m runtime.bench
+	$(PY) -m runtime.be_bench
 
 clean:
 	rm -rf build .pytest_cache

@@ -60,3 +60,13 @@ def test_bench_quick_json(tmp_path):
 
     m = res["machine"]
     assert m["numpy"] and m["cpu"] and m["cc"]
+
+
+def test_be_bench_quick():
+    """`python -m runtime.be_bench --quick` completes and prints the derive times and per-call
+    times (no targets; the numbers are machine-dependent)."""
+    proc = subprocess.run([sys.executable, "-m", "runtime.be_bench", "--quick"], cwd=REPO_ROOT,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    for text in ("N = 3:", "N = 4:", "ns/call", "ns/point", "C, direct call"):
+        assert text in proc.stdout, text
