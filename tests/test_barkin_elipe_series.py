@@ -83,5 +83,9 @@ def test_dict_interface(be_py):
     assert sorted(out) == sorted(["psi1", "psi2", "psi3", "r1", "r2", "r3", "p1", "p2", "p3"])
     assert out["p1"] == 0 and out["r1"] == 0
     assert out["p2"] == pytest.approx(0.75) and out["r2"] == pytest.approx(-0.5)
-    with pytest.raises(KeyError):
+    with pytest.raises(ValueError, match="outside"):
         be_py.series_coefficients(0.7, 0.25, {(9, 1): 1.0}, S)
+    with pytest.raises(ValueError, match="does not occur"):
+        be_py.series_coefficients(0.7, 0.25, {(4, 1): 1.0}, S)
+    arr = be_py.series_coefficients(np.array([0.7, 0.8]), 0.25, C, S)
+    assert all(np.shape(v) == (2,) for v in arr.values())     # constant outputs broadcast too

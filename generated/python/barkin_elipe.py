@@ -44,7 +44,9 @@ def restricted3(psi, C_3_1, S_3_1, C_3_3, S_3_3):
     t2 = 3.0*psi
     t3 = np.sin(t2)
     t4 = np.cos(t2)
-    return (C_3_1*t0 - 30.0*C_3_3*t3 + S_3_1*t1 - 30.0*S_3_3*t4, -C_3_1*t1 + 90.0*C_3_3*t4 + S_3_1*t0 - 90.0*S_3_3*t3)
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(C_3_1*t0 - 30.0*C_3_3*t3 + S_3_1*t1 - 30.0*S_3_3*t4, -C_3_1*t1 + 90.0*C_3_3*t4 + S_3_1*t0 - 90.0*S_3_3*t3, psi, C_3_1, S_3_1, C_3_3, S_3_3)
+    return tuple(np.array(o, dtype=float) for o in outs[:2])
 
 def restricted4(psi, C_4_2, S_4_2, C_4_4, S_4_4):
     """Restricted problem, fourth harmonics (Section 4): existence function
@@ -76,7 +78,9 @@ def restricted4(psi, C_4_2, S_4_2, C_4_4, S_4_4):
     t3 = 4.0*psi
     t4 = np.sin(t3)
     t5 = np.cos(t3)
-    return (C_4_2*t1 - 28.0*C_4_4*t4 + S_4_2*t2 - 28.0*S_4_4*t5, -2.0*C_4_2*t2 + 112.0*C_4_4*t5 + 2.0*S_4_2*t1 - 112.0*S_4_4*t4)
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(C_4_2*t1 - 28.0*C_4_4*t4 + S_4_2*t2 - 28.0*S_4_4*t5, -2.0*C_4_2*t2 + 112.0*C_4_4*t5 + 2.0*S_4_2*t1 - 112.0*S_4_4*t4, psi, C_4_2, S_4_2, C_4_4, S_4_4)
+    return tuple(np.array(o, dtype=float) for o in outs[:2])
 
 def restricted3_reduced(Phi, phi, alpha):
     """Conditions (8) in the reduced form: existence
@@ -99,7 +103,9 @@ def restricted3_reduced(Phi, phi, alpha):
     phi = np.asarray(phi, dtype=float)
     alpha = np.asarray(alpha, dtype=float)
     t0 = 3.0*Phi + phi
-    return (alpha*np.sin(t0) + np.sin(Phi), -3.0*alpha*np.cos(t0) - np.cos(Phi))
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(alpha*np.sin(t0) + np.sin(Phi), -3.0*alpha*np.cos(t0) - np.cos(Phi), Phi, phi, alpha)
+    return tuple(np.array(o, dtype=float) for o in outs[:2])
 
 def restricted4_reduced(Phi, phi, alpha):
     """Conditions (12): existence sin Phi + alpha~ sin(2 Phi + phi) and
@@ -122,7 +128,9 @@ def restricted4_reduced(Phi, phi, alpha):
     phi = np.asarray(phi, dtype=float)
     alpha = np.asarray(alpha, dtype=float)
     t0 = 2.0*Phi + phi
-    return (alpha*np.sin(t0) + np.sin(Phi), -2.0*alpha*np.cos(t0) - np.cos(Phi))
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(alpha*np.sin(t0) + np.sin(Phi), -2.0*alpha*np.cos(t0) - np.cos(Phi), Phi, phi, alpha)
+    return tuple(np.array(o, dtype=float) for o in outs[:2])
 
 def zero_order_fourier(C_3_1, S_3_1, C_3_3, S_3_3):
     """Fourier coefficients of h0(psi) = E3 = sum_k a_k cos k psi + b_k sin k psi,
@@ -148,7 +156,9 @@ def zero_order_fourier(C_3_1, S_3_1, C_3_3, S_3_3):
     S_3_1 = np.asarray(S_3_1, dtype=float)
     C_3_3 = np.asarray(C_3_3, dtype=float)
     S_3_3 = np.asarray(S_3_3, dtype=float)
-    return (S_3_1, C_3_1, -30.0*S_3_3, -30.0*C_3_3)
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(S_3_1, C_3_1, -30.0*S_3_3, -30.0*C_3_3, C_3_1, S_3_1, C_3_3, S_3_3)
+    return tuple(np.array(o, dtype=float) for o in outs[:4])
 
 def force_function(r, psi, eps, coeffs):
     """Force function (1) in the planar configuration and its first and second derivatives,
@@ -305,7 +315,9 @@ def force_function(r, psi, eps, coeffs):
     t90 = (35.0/2.0)*t12
     t91 = 2520.0*t12
     t92 = 124740.0*t12
-    return (t0*(t13*t35 - t13*t9 + t14*t15 - t15*t36 - t16*t17 + t16*t37 + t18*t19 - t18*t38 + t23*t24 - t23*t39 - t25*t26 + t25*t40 + t27*t28 - t27*t41 + t29*t30 - t29*t42 - t31*t32 + t31*t43 + t33*t34 - t33*t44 + (3.0/8.0)*t4 - 5.0/16.0*t8 + 1.0), t45*(6.0*C_3_1*t10*t11*tc1 + (75.0/2.0)*C_4_2*t1*t2*tc2 + 315.0*C_5_3*t20*t21*tc3 + (35.0/16.0)*C_6_0*t5*t6 + (6615.0/2.0)*C_6_4*t5*t6*tc4 + 60.0*S_3_3*t10*t11*ts3 + 525.0*S_4_4*t1*t2*ts4 + (45.0/4.0)*S_5_1*t20*t21*ts1 + 5670.0*S_5_5*t20*t21*ts5 + (735.0/8.0)*S_6_2*t5*t6*ts2 + 72765.0*S_6_6*t5*t6*ts6 - 60.0*t12*t14 - 6.0*t12*t35 - 525.0*t19*t3 - 45.0/4.0*t22*t24 - 5670.0*t22*t28 - 315.0*t22*t40 - 75.0/2.0*t3*t37 - 735.0/8.0*t30*t7 - 72765.0*t34*t7 - 15.0/8.0*t4 - 6615.0/2.0*t43*t7 - 1.0), t67*((1.0/2.0)*C_3_1*ts1 + 5.0*C_4_2*eps*t0*ts2 + (105.0/2.0)*C_5_3*t45*t52*ts3 + 630.0*C_6_4*t10*t11*ts4 + (1.0/2.0)*S_3_1*tc1 + 5.0*S_4_2*eps*t0*tc2 + (105.0/2.0)*S_5_3*t45*t52*tc3 + 630.0*S_6_4*t10*t11*tc4 - 15.0*t46 - 15.0*t47 - t49*t50 - t49*t51 - t54*t55 - t54*t62 - t56*t57 - t56*t63 - t58*t59 - t58*t64 - t60*t61 - t60*t65), t10*(t14*t69 - t17*t70 + t19*t71 + t24*t72 - t26*t73 + t28*t74 + t30*t75 - t32*t76 + t34*t77 + t35*t68 - t36*t69 + t37*t70 - t38*t71 - t39*t72 + (45.0/4.0)*t4 + t40*t73 - t41*t74 - t42*t75 + t43*t76 - t44*t77 - t68*t9 - 35.0/2.0*t8 + 2.0), t20*t66*(-2.0*C_3_1*ts1 - C_4_2*t78*ts2 - C_5_3*t81*ts3 - C_6_4*t84*ts4 - 2.0*S_3_1*tc1 - S_4_2*t78*tc2 - S_5_3*t81*tc3 - S_6_4*t84*tc4 + 60.0*t46 + 60.0*t47 + t50*t79 + t51*t79 + t55*t80 + t57*t82 + t59*t83 + t61*t85 + t62*t80 + t63*t82 + t64*t83 + t65*t85), t67*(-45.0*t14 + t17*t86 - t19*t87 - t24*t54 + t26*t88 - t28*t89 - t30*t90 + t32*t91 - t34*t92 - 1.0/2.0*t35 + 45.0*t36 - t37*t86 + t38*t87 + t39*t54 - t40*t88 + t41*t89 + t42*t90 - t43*t91 + t44*t92 + (1.0/2.0)*t9))
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(t0*(t13*t35 - t13*t9 + t14*t15 - t15*t36 - t16*t17 + t16*t37 + t18*t19 - t18*t38 + t23*t24 - t23*t39 - t25*t26 + t25*t40 + t27*t28 - t27*t41 + t29*t30 - t29*t42 - t31*t32 + t31*t43 + t33*t34 - t33*t44 + (3.0/8.0)*t4 - 5.0/16.0*t8 + 1.0), t45*(6.0*C_3_1*t10*t11*tc1 + (75.0/2.0)*C_4_2*t1*t2*tc2 + 315.0*C_5_3*t20*t21*tc3 + (35.0/16.0)*C_6_0*t5*t6 + (6615.0/2.0)*C_6_4*t5*t6*tc4 + 60.0*S_3_3*t10*t11*ts3 + 525.0*S_4_4*t1*t2*ts4 + (45.0/4.0)*S_5_1*t20*t21*ts1 + 5670.0*S_5_5*t20*t21*ts5 + (735.0/8.0)*S_6_2*t5*t6*ts2 + 72765.0*S_6_6*t5*t6*ts6 - 60.0*t12*t14 - 6.0*t12*t35 - 525.0*t19*t3 - 45.0/4.0*t22*t24 - 5670.0*t22*t28 - 315.0*t22*t40 - 75.0/2.0*t3*t37 - 735.0/8.0*t30*t7 - 72765.0*t34*t7 - 15.0/8.0*t4 - 6615.0/2.0*t43*t7 - 1.0), t67*((1.0/2.0)*C_3_1*ts1 + 5.0*C_4_2*eps*t0*ts2 + (105.0/2.0)*C_5_3*t45*t52*ts3 + 630.0*C_6_4*t10*t11*ts4 + (1.0/2.0)*S_3_1*tc1 + 5.0*S_4_2*eps*t0*tc2 + (105.0/2.0)*S_5_3*t45*t52*tc3 + 630.0*S_6_4*t10*t11*tc4 - 15.0*t46 - 15.0*t47 - t49*t50 - t49*t51 - t54*t55 - t54*t62 - t56*t57 - t56*t63 - t58*t59 - t58*t64 - t60*t61 - t60*t65), t10*(t14*t69 - t17*t70 + t19*t71 + t24*t72 - t26*t73 + t28*t74 + t30*t75 - t32*t76 + t34*t77 + t35*t68 - t36*t69 + t37*t70 - t38*t71 - t39*t72 + (45.0/4.0)*t4 + t40*t73 - t41*t74 - t42*t75 + t43*t76 - t44*t77 - t68*t9 - 35.0/2.0*t8 + 2.0), t20*t66*(-2.0*C_3_1*ts1 - C_4_2*t78*ts2 - C_5_3*t81*ts3 - C_6_4*t84*ts4 - 2.0*S_3_1*tc1 - S_4_2*t78*tc2 - S_5_3*t81*tc3 - S_6_4*t84*tc4 + 60.0*t46 + 60.0*t47 + t50*t79 + t51*t79 + t55*t80 + t57*t82 + t59*t83 + t61*t85 + t62*t80 + t63*t82 + t64*t83 + t65*t85), t67*(-45.0*t14 + t17*t86 - t19*t87 - t24*t54 + t26*t88 - t28*t89 - t30*t90 + t32*t91 - t34*t92 - 1.0/2.0*t35 + 45.0*t36 - t37*t86 + t38*t87 + t39*t54 - t40*t88 + t41*t89 + t42*t90 - t43*t91 + t44*t92 + (1.0/2.0)*t9), r, psi, eps, coeffs[..., 0])
+    return tuple(np.array(o, dtype=float) for o in outs[:6])
 
 def stability_form(r, p, psi, eps, beta, coeffs):
     """Coefficients (21) of the quadratic form whose positive definiteness is the
@@ -417,7 +429,9 @@ def stability_form(r, p, psi, eps, beta, coeffs):
     t44 = (245.0/4.0)*t43
     t45 = 145530.0*t43
     t46 = 3.0*t12
-    return ((30.0*C_3_1*beta*t19*t20*tc1 + 30.0*C_3_1*t12*t13*tc1 + 225.0*C_4_2*beta*t10*t9*tc2 + 225.0*C_4_2*t5*t6*tc2 + 2205.0*C_5_3*beta*t33*t34*tc3 + 2205.0*C_5_3*t19*t20*tc3 + (35.0/2.0)*C_6_0*beta*t24*t25 + (35.0/2.0)*C_6_0*t10*t9 + 26460.0*C_6_4*beta*t24*t25*tc4 + 26460.0*C_6_4*t10*t9*tc4 + 300.0*S_3_3*beta*t19*t20*ts3 + 300.0*S_3_3*t12*t13*ts3 + 3150.0*S_4_4*beta*t10*t9*ts4 + 3150.0*S_4_4*t5*t6*ts4 + (315.0/4.0)*S_5_1*beta*t33*t34*ts1 + (315.0/4.0)*S_5_1*t19*t20*ts1 + 39690.0*S_5_5*beta*t33*t34*ts5 + 39690.0*S_5_5*t19*t20*ts5 + 735.0*S_6_2*beta*t24*t25*ts2 + 735.0*S_6_2*t10*t9*ts2 + 582120.0*S_6_6*beta*t24*t25*ts6 + 582120.0*S_6_6*t10*t9*ts6 + 3.0*t0*t4 - 2.0*t11*t2 - t14*t15 - 30.0*t14*t28 - t15*t32 - 735.0*t16*t26 - 582120.0*t16*t27 - 26460.0*t16*t31 - 3150.0*t17*t18 - 225.0*t17*t29 - t17*t8 - 3150.0*t18*t7 - t2*t4 - 315.0/4.0*t21*t22 - 39690.0*t21*t23 - 2205.0*t21*t30 - 315.0/4.0*t22*t35 - 39690.0*t23*t35 - 735.0*t26*t36 - 582120.0*t27*t36 - 30.0*t28*t32 - 225.0*t29*t7 - 2.0*t3 - 2205.0*t30*t35 - 26460.0*t31*t36 - t7*t8)/(t0 + t2), t46*t6*(2.0*C_3_1*ts1 - 60.0*C_3_3*ts3 + 25.0*C_4_2*eps*t3*ts2 - C_4_4*t38*ts4 - C_5_1*t41*ts1 + 315.0*C_5_3*t1*t39*ts3 - C_5_5*t42*ts5 - C_6_2*t44*ts2 + 4410.0*C_6_4*t11*t12*ts4 - C_6_6*t45*ts6 + 2.0*S_3_1*tc1 - 60.0*S_3_3*tc3 + 25.0*S_4_2*eps*t3*tc2 - S_4_4*t38*tc4 - S_5_1*t41*tc1 + 315.0*S_5_3*t1*t39*tc3 - S_5_5*t42*tc5 - S_6_2*t44*tc2 + 4410.0*S_6_4*t11*t12*tc4 - S_6_6*t45*tc6), t13*t46*(-1.0/2.0*C_3_1*tc1 + 45.0*C_3_3*tc3 - 10.0*C_4_2*t37*tc2 + 560.0*C_4_4*eps*t3*tc4 + (5.0/8.0)*C_5_1*t1*t39*tc1 - 315.0/2.0*C_5_3*t40*tc3 + 7875.0*C_5_5*t1*t39*tc5 + (35.0/2.0)*C_6_2*t11*t12*tc2 - 2520.0*C_6_4*t43*tc4 + 124740.0*C_6_6*t11*t12*tc6 + (1.0/2.0)*S_3_1*ts1 - 45.0*S_3_3*ts3 + 10.0*S_4_2*eps*t3*ts2 - 560.0*S_4_4*t37*ts4 - 5.0/8.0*S_5_1*t40*ts1 + (315.0/2.0)*S_5_3*t1*t39*ts3 - 7875.0*S_5_5*t40*ts5 - 35.0/2.0*S_6_2*t43*ts2 + 2520.0*S_6_4*t11*t12*ts4 - 124740.0*S_6_6*t43*ts6))
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays((30.0*C_3_1*beta*t19*t20*tc1 + 30.0*C_3_1*t12*t13*tc1 + 225.0*C_4_2*beta*t10*t9*tc2 + 225.0*C_4_2*t5*t6*tc2 + 2205.0*C_5_3*beta*t33*t34*tc3 + 2205.0*C_5_3*t19*t20*tc3 + (35.0/2.0)*C_6_0*beta*t24*t25 + (35.0/2.0)*C_6_0*t10*t9 + 26460.0*C_6_4*beta*t24*t25*tc4 + 26460.0*C_6_4*t10*t9*tc4 + 300.0*S_3_3*beta*t19*t20*ts3 + 300.0*S_3_3*t12*t13*ts3 + 3150.0*S_4_4*beta*t10*t9*ts4 + 3150.0*S_4_4*t5*t6*ts4 + (315.0/4.0)*S_5_1*beta*t33*t34*ts1 + (315.0/4.0)*S_5_1*t19*t20*ts1 + 39690.0*S_5_5*beta*t33*t34*ts5 + 39690.0*S_5_5*t19*t20*ts5 + 735.0*S_6_2*beta*t24*t25*ts2 + 735.0*S_6_2*t10*t9*ts2 + 582120.0*S_6_6*beta*t24*t25*ts6 + 582120.0*S_6_6*t10*t9*ts6 + 3.0*t0*t4 - 2.0*t11*t2 - t14*t15 - 30.0*t14*t28 - t15*t32 - 735.0*t16*t26 - 582120.0*t16*t27 - 26460.0*t16*t31 - 3150.0*t17*t18 - 225.0*t17*t29 - t17*t8 - 3150.0*t18*t7 - t2*t4 - 315.0/4.0*t21*t22 - 39690.0*t21*t23 - 2205.0*t21*t30 - 315.0/4.0*t22*t35 - 39690.0*t23*t35 - 735.0*t26*t36 - 582120.0*t27*t36 - 30.0*t28*t32 - 225.0*t29*t7 - 2.0*t3 - 2205.0*t30*t35 - 26460.0*t31*t36 - t7*t8)/(t0 + t2), t46*t6*(2.0*C_3_1*ts1 - 60.0*C_3_3*ts3 + 25.0*C_4_2*eps*t3*ts2 - C_4_4*t38*ts4 - C_5_1*t41*ts1 + 315.0*C_5_3*t1*t39*ts3 - C_5_5*t42*ts5 - C_6_2*t44*ts2 + 4410.0*C_6_4*t11*t12*ts4 - C_6_6*t45*ts6 + 2.0*S_3_1*tc1 - 60.0*S_3_3*tc3 + 25.0*S_4_2*eps*t3*tc2 - S_4_4*t38*tc4 - S_5_1*t41*tc1 + 315.0*S_5_3*t1*t39*tc3 - S_5_5*t42*tc5 - S_6_2*t44*tc2 + 4410.0*S_6_4*t11*t12*tc4 - S_6_6*t45*tc6), t13*t46*(-1.0/2.0*C_3_1*tc1 + 45.0*C_3_3*tc3 - 10.0*C_4_2*t37*tc2 + 560.0*C_4_4*eps*t3*tc4 + (5.0/8.0)*C_5_1*t1*t39*tc1 - 315.0/2.0*C_5_3*t40*tc3 + 7875.0*C_5_5*t1*t39*tc5 + (35.0/2.0)*C_6_2*t11*t12*tc2 - 2520.0*C_6_4*t43*tc4 + 124740.0*C_6_6*t11*t12*tc6 + (1.0/2.0)*S_3_1*ts1 - 45.0*S_3_3*ts3 + 10.0*S_4_2*eps*t3*ts2 - 560.0*S_4_4*t37*ts4 - 5.0/8.0*S_5_1*t40*ts1 + (315.0/2.0)*S_5_3*t1*t39*ts3 - 7875.0*S_5_5*t40*ts5 - 35.0/2.0*S_6_2*t43*ts2 + 2520.0*S_6_4*t11*t12*ts4 - 124740.0*S_6_6*t43*ts6), r, p, psi, eps, beta, coeffs[..., 0])
+    return tuple(np.array(o, dtype=float) for o in outs[:3])
 
 def stationary_stable(r, p, psi, eps, beta, coeffs):
     """Sufficient stability condition (20): A11 > 0 and A11 A22 - A12^2 > 0.
@@ -653,7 +667,9 @@ def series_coefficients_packed(psi0, beta, coeffs):
     t7 = (e4_0*e4_0*e4_0)
     t8 = 6.0*t0
     t9 = 6.0*e4_0
-    return (-e4_0/e3_1, -1.0/2.0*(-2.0*e4_0*t3 + t2 + 2.0*t5)/t0, -1.0/6.0*(12.0*beta*e4_0*t6 - e3_1*e3_3*t7 + 3.0*(e3_2*e3_2)*t7 + e3_2*t5*t9 - e4_0*e5_1*t8 + (e4_1*e4_1)*t4*t9 - e4_1*e5_0*t8 + 3.0*e4_2*t1*t4 + 6.0*e6_0*t6 - 9.0*t2*t3)/(e3_1*e3_1*e3_1*e3_1*e3_1), 0.0, -2.0*beta, -d3_0, 0.0, 3.0*beta, 2.0*d3_0)
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(-e4_0/e3_1, -1.0/2.0*(-2.0*e4_0*t3 + t2 + 2.0*t5)/t0, -1.0/6.0*(12.0*beta*e4_0*t6 - e3_1*e3_3*t7 + 3.0*(e3_2*e3_2)*t7 + e3_2*t5*t9 - e4_0*e5_1*t8 + (e4_1*e4_1)*t4*t9 - e4_1*e5_0*t8 + 3.0*e4_2*t1*t4 + 6.0*e6_0*t6 - 9.0*t2*t3)/(e3_1*e3_1*e3_1*e3_1*e3_1), 0.0, -2.0*beta, -d3_0, 0.0, 3.0*beta, 2.0*d3_0, psi0, beta, coeffs[..., 0])
+    return tuple(np.array(o, dtype=float) for o in outs[:9])
 
 
 # ---------------------------------------------------------------- dict interface (issue #3)
@@ -668,12 +684,16 @@ __all__ += ["series_coefficients", "pack_coefficients", "SERIES_ORDER", "SERIES_
 def pack_coefficients(C, S, names=SERIES_COEFFICIENTS):
     """Packed array (last axis in the order ``names``) from dicts {(n, k): value} of the paper's
     C_{n,k}, S_{n,k} (Eq. 2 convention).  Missing keys are 0; keys that do not occur in the
-    planar problem (n - k odd, S_{n,0}) are ignored; n outside the range raises KeyError."""
+    planar problem (n - k odd, S_{n,0}) must be zero; keys outside 3 <= n <= n_max, 0 <= k <= n
+    raise ValueError.  (No check of the values: see runtime/barkin_elipe.py for that.)"""
     n_max = max(int(nm.split("_")[1]) for nm in names)
-    for d in (C, S):
-        for (n, k) in d:
+    for label, d in (("C", C), ("S", S)):
+        for (n, k), v in d.items():
             if not (3 <= n <= n_max and 0 <= k <= n):
-                raise KeyError(f"coefficient ({n}, {k}) outside 3 <= n <= {n_max}, 0 <= k <= n")
+                raise ValueError(f"{label}({n}, {k}) outside 3 <= n <= {n_max}, 0 <= k <= n")
+            if ((n - k) % 2 or (label == "S" and k == 0)) and np.any(np.asarray(v) != 0):
+                raise ValueError(f"{label}({n}, {k}) = {v} does not occur in the planar problem "
+                                 f"(phi = 0: P_n^k(0) = 0 for n - k odd; sin 0 = 0); it must be 0")
     vals = []
     for nm in names:
         kind, n, k = nm.split("_")

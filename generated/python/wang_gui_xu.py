@@ -215,7 +215,9 @@ def char_coeffs(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
     t74 = t20*t73
     t75 = t2*t59
     t76 = (1.0/2.0)/t54
-    return (m*t30*(-t10 + t13 + t15*t27 + t16 - t19 - t2 + t20*t22 + 4.0*t26 + t29 - t5), -1.0/2.0*(-t12 + t17*t20 + t27 + 2.0*t32 - t34 + t4)*(Iyy*t15*t35 + Iyy*t37 - t13 + 8.0*t16 + t17*t37 + t22*t35 + t26 + t29 + t36 - 3.0*t6*t9)/t31, t30*(Ixx*t28 - Iyy*t42 + t0*t34 + t1*t15*t38 - t15*t42 + t22*t40 + t27*t38 + t27*t43 + 5.0*t32*t44 - t34*t38 - t34*t46 + t39*t40 + 4.0*t45 - t47), -t76*(-Ixx*t35*t63 - Ixx*t50 - Ixx*t51 + Ixx*t56 - Ixx*t58 - Ixx*t67 + 8.0*Iyy*t25*t3 - Iyy*t56 + Iyy*t70 + Iyy*t74 - (Izz*Izz*Izz)*t60 + Izz*t56 - Izz*t69 - 18.0*mu*t17*t61 + 24.0*mu*t41*t68 - 19.0*mu*t45 - mu*t47 - t0*t55 - t10*t3 - t17*t75 + t18*t27*t59 + t19*t65 + t25*t42 - 27.0*t3*t61 + 5.0*t3*t62 + t36*t68 + t38*t55 + t39*t71 + t4*t63 - t4*t73 + t40*t73 + t41*t52 - t44*t55 + t46*t55 + t64*t66 - t64*t72), -t76*t8*(Iyy - Izz)*(-Ixx*t52 + Iyy*t71 - 14.0*mu*t62 + t19*t59 - t3*t66 + t3*t72 - t40*t68 - t43*t60 + t5*t59 + t50 + t51 - t56 + t58 + t67 + t69 + t70 - t74 + t75))
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(m*t30*(-t10 + t13 + t15*t27 + t16 - t19 - t2 + t20*t22 + 4.0*t26 + t29 - t5), -1.0/2.0*(-t12 + t17*t20 + t27 + 2.0*t32 - t34 + t4)*(Iyy*t15*t35 + Iyy*t37 - t13 + 8.0*t16 + t17*t37 + t22*t35 + t26 + t29 + t36 - 3.0*t6*t9)/t31, t30*(Ixx*t28 - Iyy*t42 + t0*t34 + t1*t15*t38 - t15*t42 + t22*t40 + t27*t38 + t27*t43 + 5.0*t32*t44 - t34*t38 - t34*t46 + t39*t40 + 4.0*t45 - t47), -t76*(-Ixx*t35*t63 - Ixx*t50 - Ixx*t51 + Ixx*t56 - Ixx*t58 - Ixx*t67 + 8.0*Iyy*t25*t3 - Iyy*t56 + Iyy*t70 + Iyy*t74 - (Izz*Izz*Izz)*t60 + Izz*t56 - Izz*t69 - 18.0*mu*t17*t61 + 24.0*mu*t41*t68 - 19.0*mu*t45 - mu*t47 - t0*t55 - t10*t3 - t17*t75 + t18*t27*t59 + t19*t65 + t25*t42 - 27.0*t3*t61 + 5.0*t3*t62 + t36*t68 + t38*t55 + t39*t71 + t4*t63 - t4*t73 + t40*t73 + t41*t52 - t44*t55 + t46*t55 + t64*t66 - t64*t72), -t76*t8*(Iyy - Izz)*(-Ixx*t52 + Iyy*t71 - 14.0*mu*t62 + t19*t59 - t3*t66 + t3*t72 - t40*t68 - t43*t60 + t5*t59 + t50 + t51 - t56 + t58 + t67 + t69 + t70 - t74 + t75), mu, Omega, Re, eps, m, Ixx, Iyy, Izz)
+    return tuple(np.array(o, dtype=float) for o in outs[:5])
 
 def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
     """A2, A0, B4, B2, B0 of (38) at the relative equilibrium, Omega_e eliminated through
@@ -487,7 +489,9 @@ def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
     t2 = (n2*n2)
     t3 = Ixx*Iyy*m/(ix*iy)
     t4 = -Izz
-    return (-F0*t0*t1, -3.0/2.0*F1*L2inv*t1*t2*(Ixx - Iyy), -F2*t0*t3, (1.0/4.0)*F3*t2*t3, -1.0/8.0*F4*F5*(L2inv*L2inv)*(n2*n2*n2)*t3*(Ixx + t4)*(Iyy + t4))
+    # every output broadcast to the common shape of the inputs (constant outputs included)
+    outs = np.broadcast_arrays(-F0*t0*t1, -3.0/2.0*F1*L2inv*t1*t2*(Ixx - Iyy), -F2*t0*t3, (1.0/4.0)*F3*t2*t3, -1.0/8.0*F4*F5*(L2inv*L2inv)*(n2*n2*n2)*t3*(Ixx + t4)*(Iyy + t4), mu, Re, eps, m, Ixx, Iyy, Izz)
+    return tuple(np.array(o, dtype=float) for o in outs[:5])
 
 def linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz):
     """Linear-stability criterion (39)-(40) at the relative equilibrium (21):
