@@ -86,7 +86,8 @@ BE_IDS = ['be:eq2',
            'be:eq22',
            'be:eq23-first',
            'be:eq23-second',
-           'be:eq23-eq8']
+           'be:eq23-eq8',
+           'be:eq3', 'be:canonical', 'be:eq4', 'be:eq13', 'be:eq17', 'be:eq18', 'be:eq20', 'be:eq24']
 EXPECTED_ERRATA = {'be:W': 'convention',
                    'be:C20-C22': 'typo',
                    'be:delta': 'typo',

@@ -366,6 +366,7 @@ def entries(progress):
     out += section3_4_entries()
     progress("barkin-elipe: unrestricted problem (Section 5)")
     out += section5_entries(progress)
+    out += structural_entries()
     progress(f"barkin-elipe: checking {len(out)} registry entries")
     for e in out:
         check(e)
@@ -374,5 +375,90 @@ def entries(progress):
         "without the Condon-Shortley phase in (1) and the Poinsot integrals (C^K); the paper's (2), "
         "(5)-(15) and the tables use C = (-1)^k C^K. The generated kernels take the paper's C, S. "
         "mu is the reduced mass. Hidden assumptions found: Table 3.1 needs C33 > 0 (rows 0, pi) and "
-        "S33 > 0 (rows pi/2, 3pi/2); (11) and Section 4.2 need C44 > 0; Table 4.1 is right for C44 < 0.")}
+        "S33 > 0 (rows pi/2, 3pi/2); (11) and Section 4.2 need C44 > 0; Table 4.1 is right for C44 < 0."),
+        "Not compared (definitions)": (
+        "(1) is the starting point of the derivation (the force function as a harmonic series); it "
+        "is checked numerically: with the Poinsot constants of point-mass bodies it reproduces their "
+        "exact potential, the error falling with the degree (tests/test_barkin_elipe_harmonics.py). "
+        "(16) is the series ansatz of the recursive solver; the solver's results are compared with "
+        "(19), p2, r2, psi2, p3, r3, psi3 and checked against a 40-digit numerical solution of (15) "
+        "(observed orders k + 1 for k = 1..5, tests/test_barkin_elipe_series.py).")}
     return out, notes
+
+
+def structural_entries():
+    """(3), (4), (13), (17), (18), (20), (24)."""
+    out = []
+    T, vel = PR.kinetic_energy()
+    th, nu_, Pth, Pnu = PR.theta_, PR.nu_, PR.P_theta, PR.P_nu
+    Prho = UN.P_rho
+    # Legendre transform of T (the potential part -U(rho, nu - theta) is velocity-free)
+    moms = [sp.diff(T, v) for v in vel]
+    sol = sp.solve([sp.Eq(Pm, mm) for Pm, mm in zip((Prho, Pth, Pnu), moms)], vel, dict=True)[0]
+    H3 = sp.simplify((sum(Pm * v for Pm, v in zip((Prho, Pth, Pnu), vel)) - T).subs(sol)) - PR.Uf(rho, nu_ - th)
+    Usym = sp.Symbol("U_value", real=True)
+
+    def u_value(obj):
+        """U(., .) is an undetermined function here: one symbol for its value."""
+        return [sp.sympify(o).replace(PR.Uf, lambda *a: Usym) for o in (obj if isinstance(obj, list) else [obj])]
+    out.append(Entry("be:eq3", "Hamiltonian (3) from the kinetic energy T (Legendre transform)", H3, PR.eq3(),
+                     transform=u_value))
+    # canonical transformation by the generating function F2 = (nu - theta) P_psi + theta P_omega
+    F2 = (nu_ - th) * P_psi + th * P_omega
+    rel = {Pnu: sp.diff(F2, nu_), Pth: sp.diff(F2, th)}        # P_nu = P_psi, P_theta = P_omega - P_psi
+    ct = PR.canonical_transformation()
+    out.append(Entry("be:canonical", "the canonical transformation to (rho, omega, psi): P_nu, P_theta from F2",
+                     [rel[Pnu], rel[Pth]],
+                     [sp.solve(sp.Eq(P_psi, ct["P_psi"]), Pnu)[0], sp.solve(sp.Eq(P_omega, ct["P_omega"]), Pth)[0].subs(Pnu, P_psi)],
+                     assumptions="generating function F2 = (nu - theta) P_psi + theta P_omega"))
+    H4 = H3.subs(rel)                 # the derived (3), not the print
+    H4 = H4.subs(PR.Uf(rho, nu_ - th), PR.Uf(rho, psi))
+    out.append(Entry("be:eq4", "Hamiltonian (4) after the transformation", sp.expand(H4), sp.expand(PR.eq4_with_U()),
+                     transform=u_value))
+    eqs = UN.equilibrium_equations(4)
+    out.append(Entry("be:eq13", "(13): dH/dP_rho = 0 gives P_rho = 0", sp.solve(eqs[0], Prho)[0], PR.eq13_first()))
+    f0, g0 = UN.fgh_by_order(4)["f"][0], UN.fgh_by_order(4)["g"][0]
+    z = sp.solve([f0, g0], [p, r], dict=True)
+    out.append(Entry("be:eq17", "(17): zero-order solution r0 = p0 = 1 (the positive root)",
+                     [z[0][r], z[0][p]], [PR.eq17()["r0"], PR.eq17()["p0"]],
+                     assumptions="p, r > 0 (the only solution)"))
+    # (18): the engine's Taylor composition against the printed expansion
+    x1, y1, x2, y2, x0, y0 = PR.x1_, PR.y1_, PR.x2_, PR.y2_, PR.x0_, PR.y0_
+    X, Y = sp.symbols("X Y")
+    # a generic polynomial stands for F: its Taylor coefficients are the derivatives at (x0, y0)
+    cs = sp.symbols("a0:6")
+    Fp = cs[0] + cs[1] * X + cs[2] * Y + cs[3] * X ** 2 + cs[4] * X * Y + cs[5] * Y ** 2
+    ser = sp.expand(Fp.subs({X: x0 + eps * x1 + eps ** 2 * x2, Y: y0 + eps * y1 + eps ** 2 * y2}))
+    derived = [ser.coeff(eps, k) for k in range(3)]
+    out.append(Entry("be:eq18", "(18): expansion of F(x0 + eps x1 + ..., y0 + eps y1 + ...) through eps^2",
+                     derived, [_eval_derivs(c, Fp, X, Y, x0, y0) for c in PR.eq18()],
+                     assumptions="F a generic quadratic (exact through eps^2)"))
+    # (20): Sylvester's criterion for the 2x2 form [[A11, A12], [A12, A22]]
+    A11s, A12s, A22s = sp.symbols("A11 A12 A22", real=True)
+    M = sp.Matrix([[A11s, A12s], [A12s, A22s]])
+    out.append(Entry("be:eq20", "(20): positive definiteness of the quadratic form (leading minors)",
+                     [sp.Gt(M[0, 0], 0), sp.Gt(M.det(), 0)], [sp.Gt(A11s, 0), sp.Gt(A11s * A22s - A12s ** 2, 0)],
+                     kind="relations"))
+    # (24): third harmonics zero; h divided by eps
+    fo = UN.fgh_by_order(6)
+    zero3 = {C(3, k): 0 for k in (1, 3)} | {S(3, k): 0 for k in (1, 3)}
+    pr24 = PR.eq24()
+    d24 = [fo["f"][0], fo["f"][2], fo["g"][0], sp.expand(fo["g"][3].xreplace(zero3)), fo["g"][4],
+           fo["h"][1], fo["h"][2], fo["h"][3]]
+    p24 = [pr24["f"][0], pr24["f"][2], pr24["g"][0], 0, pr24["g"][4], pr24["h"][0], pr24["h"][1], pr24["h"][2]]
+    out.append(Entry("be:eq24", "(24): the equations with the third harmonics zero (g3 = 0, h/eps)",
+                     d24, p24, transform=_expr_trig, assumptions="C_{3,k} = S_{3,k} = 0"))
+    return out
+
+
+def _eval_derivs(c, Fp, X, Y, x0, y0):
+    """Printed (18) term with F replaced by the generic polynomial Fp (derivatives evaluated)."""
+    rep = {}
+    for d in c.atoms(sp.Derivative):
+        vars_ = [v for v, k in d.variable_count for _ in range(k)]
+        e = Fp
+        for v in vars_:
+            e = sp.diff(e, X if v == x0 else Y)
+        rep[d] = e.subs({X: x0, Y: y0})
+    c = c.xreplace(rep)
+    return sp.expand(c.xreplace({PR.Ff(x0, y0): Fp.subs({X: x0, Y: y0})}))

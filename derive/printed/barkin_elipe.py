@@ -359,3 +359,58 @@ def eq23():
     lhs = 3 * mu * n ** 2 - G * m * m0 / rho ** 3       # printed "= mu n^2 > 0"
     second = (C(3, 1) * cos(psi) - S(3, 1) * sin(psi)) - 90 * (C(3, 3) * cos(3 * psi) - S(3, 3) * sin(3 * psi)) > 0
     return {"first_lhs": lhs, "first_rhs": mu * n ** 2, "second": second}
+
+
+# ------------------------------------------------------------------- Section 2: H (3), (4); Section 5 extras
+
+theta_, nu_, P_theta, P_nu = sp.symbols("theta nu P_theta P_nu", real=True)
+omega_ = sp.Symbol("omega", real=True)
+Uf = sp.Function("U")
+
+
+def kinetic_energy():
+    """T = mu/2 (rhodot^2 + rho^2 thetadot^2) + I/2 nudot^2 (velocities as symbols)."""
+    rd, td, nd = sp.symbols("rhodot thetadot nudot", real=True)
+    return mu / 2 * (rd ** 2 + rho ** 2 * td ** 2) + I / 2 * nd ** 2, (rd, td, nd)
+
+
+def eq3():
+    return (P_rho ** 2 + P_theta ** 2 / rho ** 2) / (2 * mu) + P_nu ** 2 / (2 * I) - Uf(rho, nu_ - theta_)
+
+
+def canonical_transformation():
+    """psi = nu - theta, omega = theta, P_psi = P_nu, P_omega = P_nu + P_theta."""
+    return {"psi": nu_ - theta_, "omega": theta_, "P_psi": P_nu, "P_omega": P_nu + P_theta}
+
+
+def eq4_with_U():
+    return (P_rho ** 2 + (P_psi - P_omega) ** 2 / rho ** 2) / (2 * mu) + P_psi ** 2 / (2 * I) - Uf(rho, psi)
+
+
+def eq13_first():
+    """'From the first one, we have only the trivial solution P_rho = 0.'"""
+    return 0
+
+
+def eq17():
+    return {"r0": 1, "p0": 1}
+
+
+x0_, y0_, x1_, y1_, x2_, y2_ = sp.symbols("x0 y0 x1 y1 x2 y2", real=True)
+Ff = sp.Function("F")
+
+
+def eq18():
+    """The expansion (18) of F(x, y) through eps^2, coefficient list [eps^0, eps^1, eps^2]."""
+    d = lambda *a: sp.Derivative(Ff(x0_, y0_), *a)
+    return [Ff(x0_, y0_),
+            d(x0_) * x1_ + d(y0_) * y1_,
+            d(x0_) * x2_ + d(y0_) * y2_ + Rat(1, 2) * d((x0_, 2)) * x1_ ** 2 + d(x0_, y0_) * x1_ * y1_
+            + Rat(1, 2) * d((y0_, 2)) * y1_ ** 2]
+
+
+def eq24():
+    """(24): with the third harmonics zero, the eps-orders of f, g and h/eps: {name: {order: expr}}."""
+    pr = eq15()
+    return {"f": {0: pr["f0"], 2: pr["f2"]}, "g": {0: pr["g0"], 4: pr["g4"]},
+            "h": {0: pr["h1"], 1: pr["h2"], 2: pr["h3"]}}
