@@ -1,0 +1,103 @@
+"""Generated Barkin & Elipe kernels (numpy and C) against 40-digit evaluations of the derived
+expressions (derive/barkin_elipe), at seeded random points.
+
+Stated bounds: force_function and stability_form |kernel - reference| <= 1e-13 * scale, where
+scale is the sum of the absolute values of the terms (u ~ 1/r dominates; the harmonic parts are
+eps^n smaller, so a relative bound on each would be meaningless for the tiny ones); restricted
+kernels 1e-13 * (sum of |coefficients| * harmonic weights).  C and numpy are bitwise equal.
+"""
+import ctypes
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from derive.barkin_elipe import kernels as K, restricted as RS, unrestricted as UN
+from derive.barkin_elipe.symbols import beta, coefficient_symbols, eps, p, psi, r
+
+NAMES6 = coefficient_symbols(3, K.FORCE_DEGREE)
+
+
+def _ref(exprs, point):
+    with mpmath.workdps(40):
+        return [sp.N(e.xreplace(point), 40) for e in exprs]
+
+
+def _random_point(rng):
+    co = {s: sp.Float(float(rng.uniform(-1, 1)), 40) for s in NAMES6}
+    return co, float(rng.uniform(0.9, 1.1)), float(rng.uniform(0, 6.28)), float(rng.uniform(0.01, 0.2)), float(rng.uniform(0.1, 2))
+
+
+def test_force_function_and_stability_form_vs_40_digits(be_py):
+    u = UN.nondimensional_force_function(K.FORCE_DEGREE)
+    derivs = [u, sp.diff(u, r), sp.diff(u, psi), sp.diff(u, r, 2), sp.diff(u, r, psi), sp.diff(u, psi, 2)]
+    A = list(UN.nondimensional_stability(K.FORCE_DEGREE))
+    rng = np.random.default_rng(11)
+    for _ in range(20):
+        co, rv, pv, ev, bv = _random_point(rng)
+        pp = float(rng.uniform(0.9, 1.1))
+        point = {**co, r: sp.Float(rv, 40), psi: sp.Float(pv, 40), eps: sp.Float(ev, 40),
+                 p: sp.Float(pp, 40), beta: sp.Float(bv, 40)}
+        packed = np.array([float(co[s]) for s in NAMES6])
+        got = [float(x) for x in be_py.force_function(rv, pv, ev, packed)]
+        for g, ref, e in zip(got, _ref(derivs, point), derivs):
+            scale = float(sum(abs(sp.N(t.xreplace(point), 30)) for t in sp.Add.make_args(sp.expand(e))))
+            assert abs(g - float(ref)) <= 1e-13 * scale, (e, g, ref)
+        got = [float(x) for x in be_py.stability_form(rv, pp, pv, ev, bv, packed)]
+        for g, ref, e in zip(got, _ref(A, point), A):
+            scale = float(sum(abs(sp.N(t.xreplace(point), 30)) for t in sp.Add.make_args(sp.expand(e))))
+            assert abs(g - float(ref)) <= 1e-13 * scale, (g, ref)
+        stable = bool(be_py.stationary_stable(rv, pp, pv, ev, bv, packed))
+        a11, a12, a22 = (float(x) for x in _ref(A, point))
+        assert stable == (a11 > 0 and a11 * a22 - a12 ** 2 > 0)
+
+
+@pytest.mark.parametrize("k", [3, 4])
+def test_restricted_kernels_vs_derivation(be_py, k):
+    E, M = RS.existence_stability(k)
+    names = ["C_3_1", "S_3_1", "C_3_3", "S_3_3"] if k == 3 else ["C_4_2", "S_4_2", "C_4_4", "S_4_4"]
+    fn = be_py.restricted3 if k == 3 else be_py.restricted4
+    rng = np.random.default_rng(k)
+    for _ in range(20):
+        vals = [float(v) for v in rng.uniform(-1, 1, 4)]
+        pv = float(rng.uniform(0, 6.28))
+        point = {sp.Symbol(nm, real=True): sp.Float(v, 40) for nm, v in zip(names, vals)}
+        point[psi] = sp.Float(pv, 40)
+        got = fn(pv, *vals)
+        scale = 200 * sum(abs(v) for v in vals)          # |coefficient| x largest harmonic weight
+        for g, ref in zip(got, _ref([E, M], point)):
+            assert abs(float(g) - float(ref)) <= 1e-13 * scale
+
+
+def _c_fn(lib, name, n_scalar, n_packed, n_out, restype=None):
+    f = getattr(lib, name)
+    dp = ctypes.POINTER(ctypes.c_double)
+    f.argtypes = [ctypes.c_double] * n_scalar + ([dp] if n_packed else []) + ([dp] if n_out else [])
+    f.restype = restype
+    return f
+
+
+def test_c_equals_numpy_all_kernels(be_py):
+    from runtime.loader import load_c_library
+    lib = load_c_library("barkin_elipe")
+    dp = ctypes.POINTER(ctypes.c_double)
+    rng = np.random.default_rng(5)
+    ff = _c_fn(lib, "be_force_function", 3, True, 6)
+    sf = _c_fn(lib, "be_stability_form", 5, True, 3)
+    st = _c_fn(lib, "be_stationary_stable", 5, True, 0, restype=ctypes.c_int)
+    r3 = _c_fn(lib, "be_restricted3", 5, False, 2)
+    for _ in range(50):
+        co = rng.uniform(-1, 1, len(NAMES6))
+        rv, pv, ev, bv, pp = rng.uniform(0.9, 1.1), rng.uniform(0, 6.28), rng.uniform(0.01, 0.3), rng.uniform(0.1, 2), rng.uniform(0.9, 1.1)
+        out = np.zeros(6)
+        ff(rv, pv, ev, co.ctypes.data_as(dp), out.ctypes.data_as(dp))
+        assert np.array_equal(out, np.array([float(x) for x in be_py.force_function(rv, pv, ev, co)]))
+        out3 = np.zeros(3)
+        sf(rv, pp, pv, ev, bv, co.ctypes.data_as(dp), out3.ctypes.data_as(dp))
+        assert np.array_equal(out3, np.array([float(x) for x in be_py.stability_form(rv, pp, pv, ev, bv, co)]))
+        assert bool(st(rv, pp, pv, ev, bv, co.ctypes.data_as(dp))) == bool(be_py.stationary_stable(rv, pp, pv, ev, bv, co))
+        o2 = np.zeros(2)
+        c4 = rng.uniform(-1, 1, 4)
+        r3(pv, *c4, o2.ctypes.data_as(dp))
+        assert np.array_equal(o2, np.array([float(x) for x in be_py.restricted3(pv, *c4)]))
