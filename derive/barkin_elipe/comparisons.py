@@ -382,7 +382,14 @@ def entries(progress):
         "exact potential, the error falling with the degree (tests/test_barkin_elipe_harmonics.py). "
         "(16) is the series ansatz of the recursive solver; the solver's results are compared with "
         "(19), p2, r2, psi2, p3, r3, psi3 and checked against a 40-digit numerical solution of (15) "
-        "(observed orders k + 1 for k = 1..5, tests/test_barkin_elipe_series.py).")}
+        "(observed orders k + 1 for k = 1..5, tests/test_barkin_elipe_series.py)."),
+        "Textual slips (no formula affected)": (
+        "Section 5.1 says (23) coincides with the conditions (8) 'obtained for the unrestricted "
+        "problem'; (8) belongs to the restricted problem. Section 5.2 says 'equations (5) for the "
+        "equilibria become (24)'; the equations meant are (15). Section 2 calls the plane O xi eta "
+        "a plane of 'dynamical' symmetry; the restrictions listed are those of a plane of symmetry "
+        "of the density (checked on point-mass bodies). Fig. 4's values of alpha~ are not given in "
+        "the text; runtime/be_figures.py uses those of Fig. 2.")}
     return out, notes
 
 
