@@ -111,7 +111,7 @@ def section3_4_entries():
         out.append(Entry(f"be:eq{eqid}", f"Hamiltonian of the restricted problem, harmonics of degree {k}",
                          H, eq_h, transform=_expr_trig,
                          assumptions="circular orbit rho = a" + ("; up to the constant C_{4,0} term" if k == 4 else "")))
-        out.append(Entry(f"be:eq{int(eqid) + 1}", f"equations of motion of (the derived) {eqid}",
+        out.append(Entry(f"be:eq{int(eqid) + 1}", f"equations of motion ({int(eqid) + 1}) from the derived H ({eqid})",
                          list(RS.equations_of_motion(k)), list(eq_m), transform=_expr_trig))
     out.append(Entry("be:eq7", "conditions (7) applied to H of (5)", RS.conditions(3), PR.eq7(PR.eq5()),
                      transform=_expr_trig))
@@ -220,7 +220,9 @@ def section5_entries(progress):
     for name, (fn, k) in {"f0": ("f", 0), "f2": ("f", 2), "g0": ("g", 0), "g3": ("g", 3), "g4": ("g", 4),
                           "h0": ("h", 0), "h1": ("h", 1), "h2": ("h", 2), "h3": ("h", 3)}.items():
         out.append(Entry(f"be:eq15-{name}", f"(15): {name}", fo[fn][k], pr[name], transform=_expr_trig,
-                         assumptions="g on f = 0 (as the paper's g0 requires)"))
+                         assumptions={"f": "f = (dH/dP_psi)/n",
+                                      "g": "g = (dH/drho)/(mu n^2 a r) on f = 0 (as the paper's g0 requires)",
+                                      "h": "h = -(dH/dpsi)/(3 G m0 m R^3/(2 rho^4))"}[fn]))
     progress("barkin-elipe: series expansions (orders 0..3)")
     sym_base = UN.expanded_system(3, base=(p0, r0))
     red = UN.expanded_system(3)
