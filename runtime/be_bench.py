@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .bench import best_time
 from .loader import CFLAGS, REPO_ROOT, _native_flags, find_c_compiler, load_c_library, load_python
 
 _DERIVE_SNIPPET = r"""
@@ -74,19 +75,16 @@ def numpy_times(be, n_vec=100_000, repeat=5):
     K = len(be.SERIES_COEFFICIENTS)
     rng = np.random.default_rng(0)
     coeffs = rng.uniform(-1, 1, K)
-    t_scalar = min(_timeit(lambda: be.series_coefficients_packed(0.3, 0.5, coeffs), 200) for _ in range(repeat))
+    t_scalar = _per_call(lambda: be.series_coefficients_packed(0.3, 0.5, coeffs), 200, repeat)
     psi0 = rng.uniform(0, 6.28, n_vec)
     cv = np.broadcast_to(coeffs, (n_vec, K))
-    t_vec = min(_timeit(lambda: be.series_coefficients_packed(psi0, 0.5, cv), 1) for _ in range(repeat)) / n_vec
+    t_vec = _per_call(lambda: be.series_coefficients_packed(psi0, 0.5, cv), 1, repeat) / n_vec
     return t_scalar, t_vec
 
 
-def _timeit(fn, n):
-    fn()
-    t = time.perf_counter()
-    for _ in range(n):
-        fn()
-    return (time.perf_counter() - t) / n
+def _per_call(fn, n, repeat):
+    """Best time [s] per call of ``fn`` called n times in a row (runtime.bench.best_time)."""
+    return best_time(lambda: [fn() for _ in range(n)], repeat)[0] / n
 
 
 def c_times(be, calls=1_000_000):
@@ -110,7 +108,7 @@ def c_times(be, calls=1_000_000):
     c = np.linspace(0.01, 0.2, K)
     out = np.zeros(M)
     cp, op = c.ctypes.data_as(dp), out.ctypes.data_as(dp)
-    t_ctypes = min(_timeit(lambda: fn(0.3, 0.5, cp, op), 20000) for _ in range(3))
+    t_ctypes = _per_call(lambda: fn(0.3, 0.5, cp, op), 20000, 3)
     return per_call, t_ctypes
 
 

@@ -7,7 +7,6 @@ lambda = pi - psi.  Nothing of the series (1) is used to compute it.
 """
 import math
 
-import mpmath
 import numpy as np
 import pytest
 import sympy as sp

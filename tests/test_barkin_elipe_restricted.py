@@ -71,3 +71,12 @@ def test_section_42_inner_solutions_unstable(be_py):
     assert abs(float(E(psi_eq))) < 1e-12
     assert float(be_py.restricted4(psi_eq, 28 * cc * C44, 0.0, C44, 0.0)[1]) < 0
     assert max_excursion(E, psi_eq) > 0.1
+
+
+@pytest.mark.parametrize("k", [3, 4])
+def test_margin_is_the_hessian_condition_of_eq7(k):
+    """The kernels' stability margin -dE_k/dpsi is exactly the third condition of (7),
+    H_PP H_psipsi - H_Ppsi^2, divided by the positive factor NORMALISATION_k / I."""
+    import sympy as sp
+    from derive.barkin_elipe import restricted as RS
+    assert sp.expand(RS.hessian_margin_relation(k) - RS.existence_stability(k)[1]) == 0

@@ -3,7 +3,7 @@ as documented, with a numeric witness and a correction equal to the derivation).
 import pytest
 import sympy as sp
 
-from derive.core.registry import ERRATUM, MATCH, check, find_witness, symbolically_equal
+from derive.core.registry import ERRATUM, MATCH, check, symbolically_equal
 
 BE_IDS = ['be:eq2',
            'be:Pnk0',

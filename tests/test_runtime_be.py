@@ -14,7 +14,6 @@ Every expected value names its source:
     ``schur_form``).
 """
 import math
-import warnings
 
 import numpy as np
 import pytest

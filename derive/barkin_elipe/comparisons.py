@@ -7,7 +7,7 @@ import sympy as sp
 from ..core.registry import ERRATUM, Entry, check
 from ..printed import barkin_elipe as PR
 from . import harmonics, restricted as RS, unrestricted as UN
-from .symbols import (C, D, E, G, I, P_omega, P_psi, R, S, a, beta, eps, m, m0, mu, n, p, p0,
+from .symbols import (C, G, I, P_omega, P_psi, R, S, a, beta, eps, m, m0, mu, n, p, p0,
                       p_k, psi, psi_k, r, r0, r_k, rho)
 
 t_half = sp.Symbol("t", real=True)
@@ -100,10 +100,6 @@ def section2_entries():
     return out
 
 
-def _positive_transform(positive):
-    return _rel_transform(positive)
-
-
 def section3_4_entries():
     out = []
     for k, eq_h, eq_m, eqid in ((3, PR.eq5(), PR.eq6(), "5"), (4, PR.eq9(), PR.eq10(), "9")):
@@ -126,19 +122,18 @@ def section3_4_entries():
         out.append(Entry(f"be:tab3.1-{tag}-stability", f"Table 3.1, psi = {tag}: stability",
                          [sp.Gt(margin, 0)], [stab], kind="relations",
                          assumptions=f"{sign_sym} > 0 (hidden assumption: the print does not state it)",
-                         transform=_positive_transform([sign_sym])))
+                         transform=_rel_transform([sign_sym])))
     # --- Table 4.1
     for psi_row, ((er, ev), stab) in PR.TABLE_41.items():
         sr = {"ss": "cc", "cs": "sc"}[er]
         value, margin = RS.lagrange_row(4, psi_row, er, sr)
         tag = sp.sstr(psi_row).replace("*", "")
         out.append(Entry(f"be:tab4.1-{tag}-existence", f"Table 4.1, psi = {tag}: existence", value, ev))
-        flipped = stab.reversed.func(stab.rhs, stab.lhs) if False else _flip(stab)
         out.append(Entry(
             f"be:tab4.1-{tag}-stability", f"Table 4.1, psi = {tag}: stability",
             [sp.Gt(margin, 0)], [stab], kind="relations", verdict=ERRATUM, category="convention",
             assumptions="C_{4,4} > 0, the sign under which (11) and the text of Section 4.2 hold",
-            transform=_positive_transform([C(4, 4)]), corrected=[flipped],
+            transform=_rel_transform([C(4, 4)]), corrected=[_flip(stab)],
             explanation=(
                 "The stability column of Table 4.1 contradicts Section 4.2: for psi = 0 the table says "
                 "cc > 2, Section 4.2 (same Hamiltonian, S_{4,k} = 0) says the solution psi = 0 is stable "
@@ -156,7 +151,7 @@ def section3_4_entries():
                      assumptions="S31 = S33 = 0; the derived E3 divided by -30 C33 (nonzero)"))
     out.append(Entry("be:sec3.2-stability", "Section 3.2: stability cos psi (3 - c - 12 sin^2 psi) > 0",
                      [sp.Gt(M3.subs(two), 0)], [s32["stability"]], kind="relations",
-                     assumptions="C33 > 0 (hidden assumption)", transform=_positive_transform([C(3, 3)])))
+                     assumptions="C33 > 0 (hidden assumption)", transform=_rel_transform([C(3, 3)])))
     sinpsi = sp.Symbol("sinpsi", real=True)
     factor = sp.factor(sp.expand_trig(sp.expand(E3.subs(two) / (-30 * C(3, 3)))) / sp.sin(psi)).subs(sp.sin(psi), sinpsi)
     out.append(Entry("be:sec3.2-roots", "Section 3.2: sin psi = +-(1/2) sqrt(3 - c), for -1 <= c <= 3",
@@ -186,11 +181,11 @@ def section3_4_entries():
                      transform=_expr_trig, assumptions="S42 = S44 = 0; derived E4 divided by 28 C44"))
     out.append(Entry("be:eq11-stability", "(11) stability 2 + cc cos 2psi - 4 cos^2 2psi < 0",
                      [sp.Gt(M4.subs(two4).subs(cc42), 0)], [s42["stability"].subs(PR.cc, RS.cc)], kind="relations",
-                     assumptions="C44 > 0 (hidden assumption)", transform=_positive_transform([C(4, 4)])))
+                     assumptions="C44 > 0 (hidden assumption)", transform=_rel_transform([C(4, 4)])))
     for tag, at, key in (("0", 0, "stable_0"), ("pi/2", sp.pi / 2, "stable_pi2")):
         out.append(Entry(f"be:sec4.2-{tag}", f"Section 4.2: stability of psi = {tag}",
                          [sp.Gt(sp.expand(M4.subs(two4).subs(cc42).subs(psi, at)), 0)], [s42[key].subs(PR.cc, RS.cc)],
-                         kind="relations", assumptions="C44 > 0", transform=_positive_transform([C(4, 4)])))
+                         kind="relations", assumptions="C44 > 0", transform=_rel_transform([C(4, 4)])))
     return out
 
 

@@ -8,8 +8,8 @@ for n = 3..n_max, k = n, n-2, ..., : C_{n,k} then S_{n,k} (no S_{n,0}).  The Pyt
 import sympy as sp
 
 from ..core.codegen import Arg, Kernel
-from . import harmonics, restricted, unrestricted as UN
-from .symbols import beta, coefficient_symbols, eps, p, psi, r
+from . import restricted, unrestricted as UN
+from .symbols import beta, coefficient_symbols, psi, r
 from .symbols import C as Csym, S as Ssym
 
 FORCE_DEGREE = 6          # U and derivatives, stability test: harmonics 3..6

@@ -40,15 +40,6 @@ def mul(a, b):
     return [sp.expand(sp.Add(*[a[i] * b[k - i] for i in range(k + 1)])) for k in range(N + 1)]
 
 
-def power_of_increment(d, j):
-    """d^j for a series d with d[0] == 0 (so only j <= N matters)."""
-    N = len(d) - 1
-    out = const(1, N)
-    for _ in range(j):
-        out = mul(out, d)
-    return out
-
-
 def compose(derivs, d):
     """f(x0 + d) = sum_j f^(j)(x0) d^j / j!  with derivs[j] = f^(j)(x0), d[0] == 0."""
     N = len(d) - 1

@@ -25,7 +25,7 @@ import sympy as sp
 
 from . import harmonics, tps
 from .symbols import D, E, p_k, psi_k, r_k
-from .symbols import G, I, P_omega, P_psi, P_rho, R, a, beta, c, eps, m, m0, mu, n, p, psi, r, rho
+from .symbols import G, I, P_omega, P_psi, P_rho, R, a, beta, eps, m, m0, mu, n, p, psi, r, rho
 
 
 def hamiltonian(n_max, W=None):
@@ -94,7 +94,7 @@ def harmonic_values(nn, jmax):
     return out
 
 
-def expanded_system(N, base=(1, 1), symbolic_unknowns=True, known=None):
+def expanded_system(N, base=(1, 1), known=None):
     """(f, g, h) as eps-series to order N, with p = p0 + sum p_k eps^k etc. substituted.
     base = (p0, r0); unknowns are the symbols p_k, r_k, psi_k (or their values in ``known``)."""
     known = known or {}

@@ -31,9 +31,6 @@ import dataclasses
 
 import sympy as sp
 
-OPS = ("from", "add", "mul", "mul_d", "div")
-
-
 @dataclasses.dataclass(frozen=True)
 class DDOp:
     out: str

@@ -12,7 +12,7 @@ derive.barkin_elipe.unrestricted (E3_d1 = dE_3/dpsi_0, ...).
 """
 import sympy as sp
 
-from derive.barkin_elipe.symbols import (C, G, I, P_omega, P_psi, P_rho, R, S, a, beta, eps,
+from derive.barkin_elipe.symbols import (C, G, I, P_omega, P_psi, P_rho, R, S, a, beta,
                                          m, m0, mu, n, p, psi, r, rho)
 
 cos, sin, sqrt, Rat = sp.cos, sp.sin, sp.sqrt, sp.Rational
