@@ -11,6 +11,8 @@ Normalised functions (positive factors removed; the paper's E3 and E4 of Section
   E3 = dU_3/dpsi / (3 G m0 m R^3/(2 a^4)),   E4 = dU_4/dpsi / (15 G m0 m R^4/a^5);
 stationary iff E = 0, stable (Hessian positive definite) iff margin = -dE/dpsi > 0.
 """
+import functools
+
 import sympy as sp
 
 from . import harmonics
@@ -102,22 +104,37 @@ def reduced_substitution(k):
             {psi: (Phi - phi1) / 2, phi3: phi_ + 2 * phi1, K3: alpha * K1 / 28}, K1)
 
 
+@functools.lru_cache(maxsize=None)
 def reduced_conditions(k):
     """(existence, margin) of (8) (k = 3) / (12) (k = 4), derived by substituting the
-    amplitude-phase form into E_k and -dE_k/dpsi and simplifying (positive factor K1 removed;
+    amplitude-phase form into E_k and -dE_k/dpsi and collecting (positive factor K1 removed;
     for k = 4 the margin is divided by the positive d(Phi)/d(psi) = 2 as well)."""
     E, M = existence_stability(k)
     amp, angles, scale = reduced_substitution(k)
     out = []
     for expr, extra in ((E, 1), (M, 1 if k == 3 else 2)):
         e = expr.subs(amp).subs(angles) / scale / extra
-        # the result cannot depend on phi_1 (Phi, phi absorb it): simplify at phi_1 = 0, then
-        # prove the independence symbolically
-        e0 = sp.trigsimp(sp.simplify(sp.expand_trig(sp.expand(e.subs(phi1, 0)))))
-        e0 = _collect_reduced(e0, k)
-        assert sp.simplify(sp.expand_trig(sp.expand(e - e0))) == 0, (k, e, e0)
+        # the result cannot depend on phi_1 (Phi, phi absorb it): collect at phi_1 = 0 in the
+        # basis of (8)/(12), then prove the independence (and the collection) symbolically
+        e0 = _collect_reduced(sp.expand(e.subs(phi1, 0)), k)
+        assert _trig_identically_zero(e - e0, (Phi, phi_, phi1)), (k, e, e0)
         out.append(e0)
     return tuple(out)
+
+
+def _trig_identically_zero(e, angles):
+    """True iff e, a polynomial in sin and cos of ``angles`` (and their integer multiples),
+    vanishes identically: after expand_trig, the remainder modulo {s^2 + c^2 - 1} per angle
+    (a Groebner basis: coprime leading monomials, so the remainder is unique) is zero."""
+    e = sp.expand(sp.expand_trig(sp.expand(e)))
+    rep, gens, basis = {}, [], []
+    for i, ang in enumerate(angles):
+        s_, c_ = sp.Dummy(f"s{i}"), sp.Dummy(f"c{i}")
+        rep.update({sp.sin(ang): s_, sp.cos(ang): c_})
+        gens += [s_, c_]
+        basis.append(s_ ** 2 + c_ ** 2 - 1)
+    _, r = sp.reduced(e.xreplace(rep), basis, *gens)
+    return sp.expand(r) == 0
 
 
 def _trig_normal_form(e):

@@ -126,8 +126,28 @@ def symbolically_equal(entry, other):
     if entry.kind == "relations":
         return relations_equivalent(_prepare(entry, entry.derived), _prepare(entry, other))
     d, o = _prepare(entry, entry.derived), _prepare(entry, other)
+    if len(d) != len(o):
+        return False
+    if _differ_numerically(entry, d, o):
+        return False          # a point where the two differ proves it: no simplify needed
     zero = (lambda v: sp.expand(v) == 0) if entry.exact_form else is_zero
-    return len(d) == len(o) and all(zero(x - y) for x, y in zip(d, o))
+    return all(zero(x - y) for x, y in zip(d, o))
+
+
+def _differ_numerically(entry, d, o, n=2):
+    """True if at one of n sample points some component differs by more than 1e-20 relative
+    (40-digit evaluation: rounding cannot produce that): a proof that the two are not equal.
+    False says nothing (equal, or not evaluable there): the symbolic test decides."""
+    syms = set().union(*[x.free_symbols for x in d + o])
+    for p in sample_points(entry, n, syms):
+        try:
+            vd, vo = _evaluate(d, p, "expr"), _evaluate(o, p, "expr")
+            if any(a.is_number and b.is_number and abs(a - b) > 1e-20 * max(abs(a), abs(b), 1)
+                   for a, b in zip(vd, vo)):
+                return True
+        except (TypeError, ValueError, ZeroDivisionError):
+            continue
+    return False
 
 
 def sample_points(entry, n, symbols):
