@@ -27,7 +27,7 @@ def build(progress):
         header_info=dict(title="satellite with a sphere of inertia: force function, restricted and "
                                "unrestricted stationary motions",
                          paper=PAPER,
-                         equations=f"(1)-(2), (7), (8), (12), (15)-(16), series to order {N}, (20)-(22)",
+                         equations=f"(1)-(2), the Poinsot integrals of Section 2, (7), (8), (12), (15)-(16), series to order {N}, (20)-(22)",
                          derive_step="python -m derive: derive/barkin_elipe/kernels.py",
                          python_api="python/barkin_elipe_api.py.j2",
                          series_order=N, coefficient_names=kernels.coefficient_names(N + 3)),

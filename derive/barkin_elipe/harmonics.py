@@ -133,6 +133,27 @@ def poinsot_constants(masses, positions, Rref, n_max, delta=poinsot_delta):
     return out
 
 
+def point_mass_harmonics(nn, k, xi, eta, zeta):
+    """(C, S) contribution of ONE unit point mass at (xi, eta, zeta) (in units of R) to the paper
+    coefficients C_{n,k}, S_{n,k} of a body of unit total mass: the Poinsot integrand of
+    ``poinsot_constants`` rewritten as a polynomial (a solid harmonic), so that a kernel can
+    evaluate it without square roots or atan2.  Derivation (no printed formula used):
+      r^n P_n^k(zeta/r) = (xi^2 + eta^2)^(k/2) * r^(n-k) P_n^(k)(zeta/r),  P_n^(k) = d^k P_n/dx^k,
+      r^(n-k) P_n^(k)(zeta/r) = sum_j d_j zeta^j r^(n-k-j)   (only n-k-j even: P_n^(k) has the
+      parity of n-k, so r enters squared),
+      (xi^2 + eta^2)^(k/2) (cos k lambda, sin k lambda) = (Re, Im) (xi + i eta)^k;
+    times the normalisation (-1)^k 2/delta_k (n-k)!/(n+k)! of ``poinsot_constants``
+    (tests/barkin_elipe/test_harmonics.py checks the two forms against each other)."""
+    d = sp.Poly(sp.diff(sp.legendre(nn, x), x, k), x)
+    r2 = xi ** 2 + eta ** 2 + zeta ** 2
+    radial = sum(c * zeta ** j * r2 ** sp.Rational(nn - k - j, 2)
+                 for (j,), c in d.terms() if (nn - k - j) % 2 == 0)
+    z = sp.expand((xi + sp.I * eta) ** k)
+    re, im = sp.re(z), sp.im(z)
+    f = (-1) ** k * 2 / poinsot_delta(nn, k) * sp.factorial(nn - k) / sp.factorial(nn + k)
+    return sp.expand(f * radial * re), sp.expand(f * radial * im)
+
+
 # ---------------------------------------------------------------- symmetry restrictions (Sec. 2)
 
 def symmetry_zeros(n_max, planes):

@@ -8,7 +8,7 @@ for n = 3..n_max, k = n, n-2, ..., : C_{n,k} then S_{n,k} (no S_{n,0}).  The Pyt
 import sympy as sp
 
 from ..core.codegen import Arg, Kernel
-from . import restricted, unrestricted as UN
+from . import harmonics, restricted, unrestricted as UN
 from .symbols import beta, coefficient_symbols, psi, r
 from .symbols import C as Csym, S as Ssym
 
@@ -139,5 +139,29 @@ def restricted_kernels():
     ]
 
 
+def point_mass_kernel(degree):
+    """Poinsot integrands of one point mass as solid harmonics (harmonics.point_mass_harmonics),
+    degrees 0..degree, every k (n = 1, 2 and n - k odd included: they test the paper's
+    assumptions on a body, see runtime.barkin_elipe.bodies)."""
+    xi, eta, zeta = sp.symbols("xi eta zeta", real=True)
+    outs = []
+    for nn in range(degree + 1):
+        for k in range(nn + 1):
+            c, s_ = harmonics.point_mass_harmonics(nn, k, xi, eta, zeta)
+            outs.append((f"C_{nn}_{k}", c, f"contribution to C_{{{nn},{k}}} [-]"))
+            if k:
+                outs.append((f"S_{nn}_{k}", s_, f"contribution to S_{{{nn},{k}}} [-]"))
+    return Kernel(
+        "point_mass_coefficients",
+        f"Contribution of one point mass at (xi, eta, zeta) R (body frame, zeta normal to the\n"
+        f"orbit plane) to the paper coefficients C_n_k, S_n_k (Eq. 2 convention), n = 0..{degree},\n"
+        f"of a body of unit mass: the Poinsot integrals of Section 2 are the sums of m_i/M\n"
+        f"times these.  A solid harmonic (polynomial) with the derived normalisation delta_k.",
+        [Arg("xi", "xi / R, body axis O-xi [-]"), Arg("eta", "eta / R, body axis O-eta [-]"),
+         Arg("zeta", "zeta / R, body axis O-zeta (normal to the orbit plane) [-]")],
+        outs, equations=["be:delta", "be:C20-C22"])
+
+
 def kernels(N):
-    return restricted_kernels() + [force_function_kernel()] + stability_kernels() + [series_kernel(N)]
+    return (restricted_kernels() + [force_function_kernel()] + stability_kernels() + [series_kernel(N)]
+            + [point_mass_kernel(max(FORCE_DEGREE, N + 3))])

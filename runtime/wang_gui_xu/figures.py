@@ -105,11 +105,12 @@ def _legend_handles(nonphysical=True):
     return h
 
 
-def save_figure(path, smap, fig, fine):
-    """Write one map as a PNG (deterministic)."""
+def save_figure(path, smap, fig, fine, title=None):
+    """Write one map as a PNG (deterministic); ``title`` defaults to the paper's figure caption
+    line for figure number ``fig``."""
     f, ax = plt.subplots(figsize=FIGSIZE)
     draw_map(ax, smap, fine)
-    ax.set_title(_title(fig, smap))
+    ax.set_title(title if title is not None else _title(fig, smap))
     ax.legend(handles=_legend_handles((~smap.physical).any()), loc="upper left", fontsize=7, framealpha=0.9)
     f.tight_layout()
     figure_style.save(f, path)

@@ -93,3 +93,18 @@ def test_symmetry_restrictions_on_symmetric_bodies(planes):
     # and apply_symmetry zeroes them
     cleaned = harmonics.apply_symmetry({(n_, k): (1.0, 1.0) for n_ in range(6) for k in range(n_ + 1)}, set(planes))
     assert all((cleaned[(n_, k)][0] == 0) == (("C", n_, k) in zeros) for (n_, k) in cleaned)
+
+
+def test_point_mass_harmonics_equal_the_poinsot_integrals():
+    """The polynomial (solid-harmonic) form of one point mass's Poinsot integrand, summed with
+    the masses, equals ``poinsot_constants`` (square roots and atan2, the integrals as written
+    in Section 2) for every (n, k) up to degree 7, to 40 digits (measured: 0, both are exact)."""
+    xi, eta, zeta = sp.symbols("xi eta zeta", real=True)
+    ms, pts = _body(3, n=4)
+    ref = harmonics.poinsot_constants(ms, pts, sp.Integer(1), 7)
+    M = sum(ms)
+    for (nn, k), (cref, sref) in ref.items():
+        c, s = harmonics.point_mass_harmonics(nn, k, xi, eta, zeta)
+        cs = sum(mi * c.subs({xi: p[0], eta: p[1], zeta: p[2]}) for mi, p in zip(ms, pts)) / M
+        ss = sum(mi * s.subs({xi: p[0], eta: p[1], zeta: p[2]}) for mi, p in zip(ms, pts)) / M
+        assert abs(sp.N(cs - cref, 40)) <= 1e-38 and abs(sp.N(ss - sref, 40)) <= 1e-38, (nn, k)
