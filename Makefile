@@ -4,6 +4,7 @@
 #   make figures  stability maps (build/figures/)
 #   make bench    side-by-side timings
 #   make accuracy Wang-Gui-Xu kernels vs the 50-digit reference
+#   make run ARGS="..."  python -m runtime ... (your own case; README "Your own case")
 # Both derive and test create .venv with the pinned requirements on first use.
 
 PYTHON ?= python3
@@ -11,7 +12,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.requirements-installed
 
-.PHONY: derive derive-force test figures bench accuracy clean venv
+.PHONY: derive derive-force test figures bench accuracy clean venv run
 
 venv: $(STAMP)
 
@@ -44,6 +45,11 @@ figures: $(STAMP)
 bench: $(STAMP)
 	@set -e; keys="$(PAPER_KEYS)"; for k in $$keys; do \
 	  if [ -f runtime/$$k/bench.py ]; then echo "$(PY) -m runtime.$$k.bench"; $(PY) -m runtime.$$k.bench; fi; done
+
+# The command line for your own case (README "Your own case"), e.g.
+#   make run ARGS="wang-gui-xu map --J2 0.1 --ixx-over-m 1e9 --out build/my-map"
+run: $(STAMP)
+	$(PY) -m runtime $(ARGS)
 
 clean:
 	rm -rf build .pytest_cache

@@ -124,7 +124,10 @@ def poinsot_constants(masses, positions, Rref, n_max, delta=poinsot_delta):
                 r2 = xi ** 2 + eta ** 2 + zeta ** 2
                 rr = sp.sqrt(r2)
                 sinphi = zeta / rr
-                lam = sp.atan2(eta, xi)
+                # on the zeta axis lambda is undefined (atan2(0, 0) = nan) and irrelevant:
+                # P_n^k(+-1) = 0 for k > 0 and cos(0 lambda) = 1
+                on_axis = sp.sympify(xi).is_zero and sp.sympify(eta).is_zero
+                lam = sp.Integer(0) if on_axis else sp.atan2(eta, xi)
                 Pnk = assoc_legendre(nn, k).subs(x, sinphi)
                 cs += mi * (rr / Rref) ** nn * Pnk * sp.cos(k * lam)
                 ss += mi * (rr / Rref) ** nn * Pnk * sp.sin(k * lam)
