@@ -125,6 +125,17 @@ def test_map_c_backend_agrees_point_for_point(cli_map, tmp_path):
     np.testing.assert_array_equal(np.array([r[-1] for r in rows_c], int), smap_c.stable.ravel().astype(int))
 
 
+def test_bare_map_is_the_case_of_figure_3(tmp_path):
+    """Defaults are the paper's constants: without case options the map is Figure 3's."""
+    from runtime.wang_gui_xu import constants as C
+    from runtime.wang_gui_xu.maps import stability_map
+    status, out, err = run(["wang-gui-xu", "map", "--n", "41", "--out", tmp_path, "-q"])
+    assert status == 0, err
+    smap = stability_map(*C.FIGURES[3], n=41)
+    assert "(the case of Figure 3)" in out
+    assert f"stable fraction: {smap.stable_fraction:.6f} ({smap.counts['stable']} of {smap.counts['physical']}" in out
+
+
 def test_map_writes_progress_to_stderr(cli_map):
     _, stdout, stderr = cli_map
     assert re.search(r"^\[\s*\d+\.\d+s\] map 37 x 37", stderr, re.M)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from runtime import normal_form, restricted_three_body as R3B, validation as V
-from runtime.barkin_elipe import stationary as BE
+from runtime.barkin_elipe import bodies as BB, stationary as BE
 from runtime.de_moraes import equilibria as DEQ, satellites as DS, stability as DST
 from runtime.wang_gui_xu import constants as WC, inertia as WI, maps as WM, orbit as WO
 
@@ -46,6 +46,10 @@ CASES = [
     (BE.stationary_solutions, dict(eps=0.01, beta=0.3, C={(3, 1): np.nan}, S={}), "C[(3, 1)]", "nan"),
     (BE.beta_from_masses, dict(I=-1.0, m=1.0, m0=10.0, R=1.0), "I", "-1.0"),
     (BE.zero_order_roots, dict(C={(3, 1): math.inf}, S={}), "C[(3, 1)]", "inf"),
+    (BB.coefficients_from_point_masses, dict(masses=[1.0, np.float64(-2.0)], positions=[[1, 0, 0], [-1, 0, 0]], R=1.0),
+     "masses[1]", "-2.0"),
+    (BB.coefficients_from_point_masses, dict(masses=[1.0], positions=[[np.nan, 0, 0]], R=1.0), "positions[0][0]", "nan"),
+    (BB.coefficients_from_point_masses, dict(masses=[1.0], positions=[[0, 0, 0]], R=-3.0), "R", "-3.0"),
     (DS.Satellite, dict(name="x", A=1.0, B=1.0, C=1.0, a=7e6, e=1.2, i=0.1), "e", "1.2"),
     (DS.Satellite, dict(name="x", A=-1.0, B=1.0, C=1.0, a=7e6, e=0.1, i=0.1), "A", "-1.0"),
     (DS.paper_satellite, dict(table=2), "table", "2"),
@@ -90,7 +94,8 @@ def test_every_public_function_is_walked():
     expected = {V.check_positive, V.check_finite, V.real_scalar, V.check_interval, V.positive_int,
                 WI.inertia_from_sigmas, WI.sigmas_from_inertia, WI.check_inertia, WO.kepler_radius, WO.potential_K,
                 WO.solve_Re, WM.cell_centres, WM.stability_map, WC.eps_of_J2, WC.figure_number,
-                BE.stationary_solutions, BE.beta_from_masses, BE.zero_order_roots, DS.Satellite, DS.paper_satellite,
+                BE.stationary_solutions, BE.beta_from_masses, BE.zero_order_roots,
+                BB.coefficients_from_point_masses, DS.Satellite, DS.paper_satellite,
                 DEQ.find_equilibria, DST.check_point, DST.taylor_coefficients, normal_form.kovalev_savchenko,
                 normal_form.normal_form, R3B.l4_taylor, R3B.frequencies, R3B.resonance_mu}
     assert expected <= walked

@@ -41,7 +41,10 @@ def _common(p):
 
 def add_commands(actions):
     p = add_action(actions, "map", run=run_map, help="stability map over the (sigma_x, sigma_y) square",
-                   description=__doc__.split("\n\n")[1], example=MAP_EXAMPLE)
+                   description="The stability map of Figures 3-17 (criterion (39)-(40) over the shape square "
+                               "(44)) for any J2, Ixx/m, Omega_e, mu, a_E: PNG with the classical regions of "
+                               "(45), and CSV with one row per grid point.  Defaults: the paper's constants "
+                               "and the case of Figure 3.", example=MAP_EXAMPLE)
     _common(p)
     p.add_argument("--ixx-over-m", dest="ixx_over_m", type=positive_float, default=C.FIGURES[3][1],
                    help="Ixx/m [m^2] (the body's size squared)")
@@ -56,7 +59,10 @@ def add_commands(actions):
     p.add_argument("--out", default="build/wang-gui-xu-map", help="output directory (map.png, map.csv)")
 
     q = add_action(actions, "point", run=run_point, help="one body at one orbit: R_e, A2..B0, roots, verdict",
-                   description=__doc__.split("\n\n")[1], example=POINT_EXAMPLE)
+                   description="One body (Ixx, Iyy, Izz, m) at one orbit: R_e (which root of (17) and why), "
+                               "Omega_e, A2..B0 of (38) in the accurate equilibrium form, the roots s^2 of both "
+                               "factors of (38), and the verdict (39)-(40).  Defaults: the paper's GM_1, a_E, "
+                               "Omega_e.", example=POINT_EXAMPLE)
     _common(q)
     q.add_argument("--Ixx", type=positive_float, required=True, help="moment about body axis i (along R_e) [kg m^2]")
     q.add_argument("--Iyy", type=positive_float, required=True, help="moment about body axis j (along the orbit) [kg m^2]")
