@@ -398,6 +398,17 @@ def test_bad_input_files_exit_2_naming_the_option(tmp_path, kind, text, option, 
     assert_usage_error(argv, option, rule)
 
 
+def test_nothing_written_outside_out(tmp_path):
+    """Run from a foreign working directory: afterwards it holds the --out directory only."""
+    import os
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    r = subprocess.run([sys.executable, "-m", "runtime", "wang-gui-xu", "map", "--n", "11", "--out", "here/map"],
+                       cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*")) == \
+        ["here", "here/map", "here/map/map.csv", "here/map/map.png"]
+
+
 def test_real_process_exit_status_and_no_traceback():
     r = subprocess.run([sys.executable, "-m", "runtime", "wang-gui-xu", "point", "--Ixx", "1", "--Iyy", "1",
                         "--Izz", "5"], cwd=ROOT, capture_output=True, text=True)
