@@ -315,6 +315,15 @@ def test_verdict_point_that_satisfies_ks(tmp_path):
     assert status == 0 and "STABLE (Kovalev-Savchenko)" in out and "frequencies [rad/s]" in out
 
 
+def test_verdict_point_option_equals_the_file_point():
+    """--point on the command line gives the analysis of the same point listed in a file."""
+    f = EXAMPLES / "dm_satellite.json"
+    from_file = run_json(["de-moraes", "verdict", "--satellite", f, "--starts", "5"])["points"]
+    from_cli = run_json(["de-moraes", "verdict", "--table", "4", "--L1", "3.82102", "--starts", "5",
+                         "--point", "3.82102", "4.45568", "4.25629", "-49.44", "209.6"])["points"]
+    assert from_cli == from_file and len(from_cli) == 1
+
+
 # ------------------------------------------------------------------ bad input
 
 def assert_usage_error(argv, option, rule):
@@ -360,6 +369,8 @@ BAD = [
     (["de-moraes", "verdict", "--table", "2"], "--table", "invalid choice"),
     (["de-moraes", "verdict", "--starts", "0"], "--starts", ">= 1"),
     (["de-moraes", "verdict", "--satellite", "no-such-file.json"], "--satellite", "cannot read"),
+    (["de-moraes", "verdict", "--L1", "1", "--starts", "2", "--point", "2", "1", "0", "0", "0"], "--point", "|L1| must be < L2"),
+    (["de-moraes", "verdict", "--point", "1", "2", "0"], "--point", "expected 5 arguments"),
     (["wang-gui-xu"], "ACTION", "required"),
 ]
 

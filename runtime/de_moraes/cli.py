@@ -18,6 +18,7 @@ HELP = "de Moraes et al. (2009): gravity-gradient attitude equilibria, Kovalev-S
 
 EXAMPLE = """  python -m runtime de-moraes verdict --satellite runtime/examples/dm_satellite.json
   python -m runtime de-moraes verdict --table 6 --json
+  python -m runtime de-moraes verdict --table 4 --L1 3.82102 --point 3.82102 4.45568 4.25629 -49.44 209.6
 
 --satellite FILE: {"name": "...", "A": .., "B": .., "C": .. [kg m^2], "a": .. [m], "e": ..,
   "i_deg": .., "mass": .. [kg], optional "mu" [m^3/s^2] (default Earth), "frozen": {"l_deg",
@@ -42,6 +43,9 @@ def add_commands(actions):
                      help="the paper's satellite of this table (default 4 when no --satellite)")
     p.add_argument("--L1", type=finite_float, nargs="+", metavar="L1", default=None,
                    help="L1 values [kg m^2/s] to search at (overrides the file and the scan)")
+    p.add_argument("--point", type=finite_float, nargs=5, action="append", metavar=("L1", "L2", "L3", "L2_DEG", "L3_DEG"),
+                   help="a point to analyse with the linear terms dropped: L1 L2 L3 [kg m^2/s] l2 l3 [deg] "
+                        "(repeatable; added to the points of the file)")
     p.add_argument("--starts", type=positive_int, default=200, help="starting points of the search per L1")
     p.add_argument("--seed", type=int, default=0, help="seed of the starting points")
     p.add_argument("--json", action="store_true", help="one JSON document on stdout")
@@ -137,6 +141,9 @@ def run_verdict(args, progress):
         table = 4 if args.table is None else args.table
         sat, L1s, points = paper_satellite(table), None, []
         source = {"table": table}
+    n_file_points = len(points)
+    for L1, L2, L3, l2, l3 in args.point or ():
+        points.append((L1, L2, L3, math.radians(l2), math.radians(l3)))
     In = max(sat.A, sat.B, sat.C) * sat.mean_motion
     if args.L1 is not None:
         L1s = list(args.L1)
@@ -159,7 +166,7 @@ def run_verdict(args, progress):
             with np.errstate(all="ignore"):
                 analysed.append(analyse_point(sat, *pt, require_equilibrium=False))
         except ValueError as exc:
-            raise UsageError("--satellite", f"points[{j}]: {exc}") from None
+            raise UsageError("--satellite" if j < n_file_points else "--point", f"points[{j}]: {exc}") from None
     n_eq = sum(len(f) for _, f in searches)
     theorem = ("the stated model (frozen orbit) has no equilibrium with L2 > 0 for any inertia, orbit and l1 "
                "(registry entry dm:sec7-equilibria); none found is the expected result")
