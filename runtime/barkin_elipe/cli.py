@@ -151,9 +151,9 @@ def run_solutions(args, progress):
     print(head)
     print("-" * len(head))
     for s in sols:
-        print(f"{math.degrees(s.psi0):12.6f} {math.degrees(s.psi):12.6f} {s.r:12.9f} {s.p:12.9f} "
+        print(f"{math.degrees(s.psi0):12.6f} {math.degrees(s.psi) % 360.0:12.6f} {s.r:12.9f} {s.p:12.9f} "
               f"{s.margin0:11.4g} {s.A11:11.4g} {s.det:11.4g} {s.last_term_size:9.2g}  "
               f"{'yes' if s.stable else 'no'}")
     print(f"{sum(s.stable for s in sols)} of {len(sols)} solutions satisfy the sufficient condition (20); "
-          "T_N: size of the last series term (truncation estimate)")
+          "T_N: size of the last series term (truncation estimate); psi shown mod 360 deg")
     return 0
