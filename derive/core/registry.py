@@ -115,7 +115,10 @@ def _values_equal(entry, other):
                                     for x, y in zip(d, o))
 
 
-def symbolically_equal(entry, other):
+def symbolically_equal(entry, other, *, numeric_first=True):
+    """True iff ``other`` equals the entry's derived object (kind-specific test).  For
+    expressions, ``numeric_first`` tries a cheap numeric disproof before the symbolic zero test
+    (worth it where inequality is likely; ``check`` turns it off where equality is expected)."""
     if entry.kind == "value":
         return _values_equal(entry, other)
     if entry.kind == "region":      # regions: equal conjunction at every sample point
@@ -128,7 +131,7 @@ def symbolically_equal(entry, other):
     d, o = _prepare(entry, entry.derived), _prepare(entry, other)
     if len(d) != len(o):
         return False
-    if _differ_numerically(entry, d, o):
+    if numeric_first and _differ_numerically(entry, d, o):
         return False          # a point where the two differ proves it: no simplify needed
     zero = (lambda v: sp.expand(v) == 0) if entry.exact_form else is_zero
     return all(zero(x - y) for x, y in zip(d, o))
@@ -233,20 +236,21 @@ def find_witness(entry, n=50):
 def check(entry):
     """Prove the verdict; raise AssertionError with a message if it does not hold."""
     if entry.verdict == MATCH:
-        assert symbolically_equal(entry, entry.printed), f"{entry.id}: printed != derived"
+        assert symbolically_equal(entry, entry.printed, numeric_first=False), f"{entry.id}: printed != derived"
         limit = entry.tolerance if entry.kind == "value" else 1e-25
         assert numeric_difference(entry, entry.printed) <= limit, f"{entry.id}: numeric mismatch"
     elif entry.verdict == ERRATUM:
         assert entry.explanation, f"{entry.id}: erratum without explanation"
         if entry.printed is not None:
-            assert not symbolically_equal(entry, entry.printed), f"{entry.id}: erratum but printed == derived"
+            # the witness is the proof: a point where the two differ (by more than 1e-20 relative
+            # at 40 digits, or in truth value) shows printed != derived; no symbolic test needed
             entry.witness = find_witness(entry)
-            assert entry.witness is not None, f"{entry.id}: no numeric witness found"
+            assert entry.witness is not None, f"{entry.id}: erratum but no point where printed and derived differ"
         else:
             entry.witness = {"point": {}, "component": 0, "printed": "(missing from the text)",
                              "derived": sp.sstr(entry.derived)}
         if entry.corrected is not None:
-            assert symbolically_equal(entry, entry.corrected), f"{entry.id}: corrected != derived"
+            assert symbolically_equal(entry, entry.corrected, numeric_first=False), f"{entry.id}: corrected != derived"
     else:
         raise ValueError(f"{entry.id}: unknown verdict {entry.verdict}")
     return entry
