@@ -170,10 +170,11 @@ def plain_float_op_seconds(n_ops: int = 2000, repeat: int = 5) -> float:
     return t / 50 / n_ops
 
 
-def scalar_call_table(module: str, calls: int = 300, repeat: int = 5, seed: int = 0):
+def scalar_call_table(module: str, repeat: int = 5, seed: int = 0):
     """Per kernel of generated/python/<module>.py: (name, seconds per scalar call, operation
-    count, seconds of that many plain float operations, ratio).  The point is in the
-    documented domain (runtime.kernel_domains); dd operations count 20 float operations each."""
+    count, seconds of that many plain float operations, ratio, seconds of an empty call).  The
+    point is in the documented domain (runtime.kernel_domains); dd operations count 20 float
+    operations each.  Calls are timed as a user writes them (``_call_seconds``)."""
     import re as _re
 
     from .kernel_domains import kernel_arguments, points
@@ -192,12 +193,29 @@ def scalar_call_table(module: str, calls: int = 300, repeat: int = 5, seed: int 
         doc = fn.__doc__ or ""
         m = _re.search(r"Operation count \(after CSE\): (\d+)(?: \(\+ (\d+) double-double)?", doc)
         ops = int(m.group(1)) + 20 * int(m.group(2) or 0)
-        t, _ = best_time(lambda: [fn(*vals) for _ in range(calls)], repeat)
-        t /= calls
-        empty = _empty_function(len(vals))
-        t0, _ = best_time(lambda: [empty(*vals) for _ in range(calls)], repeat)
-        rows.append((name, t, ops, ops * per_op, t / (ops * per_op), t0 / calls))
+        t = _call_seconds(fn, vals, repeat)
+        t0 = _call_seconds(_empty_function(len(vals)), vals, repeat)
+        rows.append((name, t, ops, ops * per_op, t / (ops * per_op), t0))
     return rows, per_op
+
+
+def _call_seconds(fn, vals, repeat, target=2e-3):
+    """Seconds per call ``fn(a0, a1, ...)`` as a user writes it (timeit loop, arguments bound
+    to names: no argument splat, no list of results), best of ``repeat`` runs of at least
+    ``target`` seconds each."""
+    import timeit
+    env = {"fn": fn, **{f"a{i}": v for i, v in enumerate(vals)}}
+    timer = timeit.Timer("fn(" + ", ".join(f"a{i}" for i in range(len(vals))) + ")", globals=env)
+    probe = 10
+    elapsed = timer.timeit(number=probe)              # warm-up and a size estimate (not autorange:
+    number = max(1, int(probe * target / max(elapsed, 1e-9)))     # it runs for 0.2 s per call)
+    gc_was = gc.isenabled()
+    gc.disable()
+    try:
+        return min(timer.repeat(repeat=max(1, int(repeat)), number=number)) / number
+    finally:
+        if gc_was:
+            gc.enable()
 
 
 def _empty_function(n_args):

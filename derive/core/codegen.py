@@ -93,10 +93,24 @@ class PythonPrinter(_KernelPrinterMixin, NumPyPrinter):
 
 
 class ScalarPythonPrinter(_KernelPrinterMixin, PythonCodePrinter):
-    """Plain-Python printer for the scalar fast path of the numpy modules: math.sqrt, math.cos,
-    ``and``/``or``; the same operation order as the numpy printer (shared mixin), so the two
-    paths round alike except where math and numpy implement a function differently."""
-    _sqrt_name = "math.sqrt"
+    """Plain-Python printer for the scalar fast path of the numpy modules: the math functions
+    under module-level aliases (``_m_sqrt``, ``_m_cos``: one global lookup per call instead of
+    a global plus an attribute lookup, ~6 ns each), ``and``/``or``; the same operation order as
+    the numpy printer (shared mixin), so the two paths round alike except where math and numpy
+    implement a function differently.  ``math_names`` collects the functions printed, for the
+    module's ``from math import ... as _m_...`` line."""
+    _sqrt_name = "_m_sqrt"
+
+    def __init__(self, settings=None):
+        super().__init__(settings)
+        self.math_names = {"sqrt"}
+
+    def _module_format(self, fqn, register=True):
+        if fqn.startswith("math."):
+            name = fqn.split(".", 1)[1]
+            self.math_names.add(name)
+            return f"_m_{name}"
+        return super()._module_format(fqn, register)
 
     def _print_Integer(self, expr):
         return f"{int(expr)}.0"
@@ -247,7 +261,7 @@ def render_kernels(kernels, *, template_env, module, prefix, header_info):
             "c_params": ", ".join(a.c_param() for a in k.args),
             "dd_outputs": dd_outputs,
         })
-    ctx = dict(module=module, prefix=prefix, items=items,
+    ctx = dict(module=module, prefix=prefix, items=items, scalar_math=sorted(sprint.math_names),
                uses_dd=any(it["dd_ops"] for it in items), **header_info)
     files = {}
     for tpl, path in (("c/header.h.j2", f"c/{module}.h"), ("c/source.c.j2", f"c/{module}.c"),

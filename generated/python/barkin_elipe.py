@@ -15,6 +15,7 @@ predicate, a tuple of floats for several outputs, an ndarray for a matrix).
 """
 import math
 import struct
+from math import cos as _m_cos, sin as _m_sin, sqrt as _m_sqrt   # fast-path aliases
 
 import numpy as np
 
@@ -108,14 +109,15 @@ def restricted3(psi, C_3_1, S_3_1, C_3_3, S_3_3):
 
     Implements be:eq7, be:sec3.  Operation count (after CSE): 23.
     """
-    if type(psi) is float and type(C_3_1) is float and type(S_3_1) is float and type(C_3_3) is float and type(S_3_3) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(psi) is type(C_3_1) is type(S_3_1) is type(C_3_3) is type(S_3_3) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
-            t0 = math.sin(psi)
-            t1 = math.cos(psi)
+            t0 = _m_sin(psi)
+            t1 = _m_cos(psi)
             t2 = 3.0*psi
-            t3 = math.sin(t2)
-            t4 = math.cos(t2)
+            t3 = _m_sin(t2)
+            t4 = _m_cos(t2)
             return (C_3_1*t0 - 30.0*C_3_3*t3 + S_3_1*t1 - 30.0*S_3_3*t4, -C_3_1*t1 + 90.0*C_3_3*t4 + S_3_1*t0 - 90.0*S_3_3*t3, )
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
             return _as_scalar(_restricted3_array(psi, C_3_1, S_3_1, C_3_3, S_3_3))
@@ -160,15 +162,16 @@ def restricted4(psi, C_4_2, S_4_2, C_4_4, S_4_4):
 
     Implements be:eq7, be:sec4.  Operation count (after CSE): 26.
     """
-    if type(psi) is float and type(C_4_2) is float and type(S_4_2) is float and type(C_4_4) is float and type(S_4_4) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(psi) is type(C_4_2) is type(S_4_2) is type(C_4_4) is type(S_4_4) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = 2.0*psi
-            t1 = math.sin(t0)
-            t2 = math.cos(t0)
+            t1 = _m_sin(t0)
+            t2 = _m_cos(t0)
             t3 = 4.0*psi
-            t4 = math.sin(t3)
-            t5 = math.cos(t3)
+            t4 = _m_sin(t3)
+            t5 = _m_cos(t3)
             return (C_4_2*t1 - 28.0*C_4_4*t4 + S_4_2*t2 - 28.0*S_4_4*t5, -2.0*C_4_2*t2 + 112.0*C_4_4*t5 + 2.0*S_4_2*t1 - 112.0*S_4_4*t4, )
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
             return _as_scalar(_restricted4_array(psi, C_4_2, S_4_2, C_4_4, S_4_4))
@@ -213,11 +216,12 @@ def restricted3_reduced(Phi, phi, alpha):
 
     Implements be:eq8.  Operation count (after CSE): 12.
     """
-    if type(Phi) is float and type(phi) is float and type(alpha) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(Phi) is type(phi) is type(alpha) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = 3.0*Phi + phi
-            return (alpha*math.sin(t0) + math.sin(Phi), -3.0*alpha*math.cos(t0) - math.cos(Phi), )
+            return (alpha*_m_sin(t0) + _m_sin(Phi), -3.0*alpha*_m_cos(t0) - _m_cos(Phi), )
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
             return _as_scalar(_restricted3_reduced_array(Phi, phi, alpha))
     if _scalar_point((Phi, phi, alpha, ), ()):
@@ -252,11 +256,12 @@ def restricted4_reduced(Phi, phi, alpha):
 
     Implements be:eq12.  Operation count (after CSE): 12.
     """
-    if type(Phi) is float and type(phi) is float and type(alpha) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(Phi) is type(phi) is type(alpha) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = 2.0*Phi + phi
-            return (alpha*math.sin(t0) + math.sin(Phi), -2.0*alpha*math.cos(t0) - math.cos(Phi), )
+            return (alpha*_m_sin(t0) + _m_sin(Phi), -2.0*alpha*_m_cos(t0) - _m_cos(Phi), )
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
             return _as_scalar(_restricted4_reduced_array(Phi, phi, alpha))
     if _scalar_point((Phi, phi, alpha, ), ()):
@@ -294,8 +299,9 @@ def zero_order_fourier(C_3_1, S_3_1, C_3_3, S_3_3):
 
     Implements be:eq17.  Operation count (after CSE): 4.
     """
-    if type(C_3_1) is float and type(S_3_1) is float and type(C_3_3) is float and type(S_3_3) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(C_3_1) is type(S_3_1) is type(C_3_3) is type(S_3_3) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             return (S_3_1, C_3_1, -30.0*S_3_3, -30.0*C_3_3, )
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
@@ -339,8 +345,9 @@ def force_function(r, psi, eps, coeffs):
 
     Implements be:eq1, be:eq2.  Operation count (after CSE): 475.
     """
-    if type(r) is float and type(psi) is float and type(eps) is float and _float_point(coeffs):
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(r) is type(psi) is type(eps) is float and _float_point(coeffs):
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             if type(coeffs) is np.ndarray:
                 coeffs = coeffs.tolist()   # Python floats: numpy scalars are slow
@@ -366,18 +373,18 @@ def force_function(r, psi, eps, coeffs):
             C_6_2 = coeffs[19]
             S_6_2 = coeffs[20]
             C_6_0 = coeffs[21]
-            tc1 = math.cos(psi)
-            ts1 = math.sin(psi)
-            tc2 = math.cos(2.0*psi)
-            ts2 = math.sin(2.0*psi)
-            tc3 = math.cos(3.0*psi)
-            ts3 = math.sin(3.0*psi)
-            tc4 = math.cos(4.0*psi)
-            ts4 = math.sin(4.0*psi)
-            tc5 = math.cos(5.0*psi)
-            ts5 = math.sin(5.0*psi)
-            tc6 = math.cos(6.0*psi)
-            ts6 = math.sin(6.0*psi)
+            tc1 = _m_cos(psi)
+            ts1 = _m_sin(psi)
+            tc2 = _m_cos(2.0*psi)
+            ts2 = _m_sin(2.0*psi)
+            tc3 = _m_cos(3.0*psi)
+            ts3 = _m_sin(3.0*psi)
+            tc4 = _m_cos(4.0*psi)
+            ts4 = _m_sin(4.0*psi)
+            tc5 = _m_cos(5.0*psi)
+            ts5 = _m_sin(5.0*psi)
+            tc6 = _m_cos(6.0*psi)
+            ts6 = _m_sin(6.0*psi)
             t0 = 1.0/(r)
             t1 = (eps*eps*eps*eps)
             t2 = 1.0/(r*r*r*r)
@@ -643,8 +650,9 @@ def stability_form(r, p, psi, eps, beta, coeffs):
 
     Implements be:eq20, be:eq21, be:eq22.  Operation count (after CSE): 444.
     """
-    if type(r) is float and type(p) is float and type(psi) is float and type(eps) is float and type(beta) is float and _float_point(coeffs):
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(r) is type(p) is type(psi) is type(eps) is type(beta) is float and _float_point(coeffs):
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             if type(coeffs) is np.ndarray:
                 coeffs = coeffs.tolist()   # Python floats: numpy scalars are slow
@@ -670,18 +678,18 @@ def stability_form(r, p, psi, eps, beta, coeffs):
             C_6_2 = coeffs[19]
             S_6_2 = coeffs[20]
             C_6_0 = coeffs[21]
-            tc1 = math.cos(psi)
-            ts1 = math.sin(psi)
-            tc2 = math.cos(2.0*psi)
-            ts2 = math.sin(2.0*psi)
-            tc3 = math.cos(3.0*psi)
-            ts3 = math.sin(3.0*psi)
-            tc4 = math.cos(4.0*psi)
-            ts4 = math.sin(4.0*psi)
-            tc5 = math.cos(5.0*psi)
-            ts5 = math.sin(5.0*psi)
-            tc6 = math.cos(6.0*psi)
-            ts6 = math.sin(6.0*psi)
+            tc1 = _m_cos(psi)
+            ts1 = _m_sin(psi)
+            tc2 = _m_cos(2.0*psi)
+            ts2 = _m_sin(2.0*psi)
+            tc3 = _m_cos(3.0*psi)
+            ts3 = _m_sin(3.0*psi)
+            tc4 = _m_cos(4.0*psi)
+            ts4 = _m_sin(4.0*psi)
+            tc5 = _m_cos(5.0*psi)
+            ts5 = _m_sin(5.0*psi)
+            tc6 = _m_cos(6.0*psi)
+            ts6 = _m_sin(6.0*psi)
             t0 = (r*r)
             t1 = (eps*eps)
             t2 = beta*t1
@@ -849,8 +857,9 @@ def stationary_stable(r, p, psi, eps, beta, coeffs):
 
     Implements be:eq20.  Operation count (after CSE): 527.
     """
-    if type(r) is float and type(p) is float and type(psi) is float and type(eps) is float and type(beta) is float and _float_point(coeffs):
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(r) is type(p) is type(psi) is type(eps) is type(beta) is float and _float_point(coeffs):
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             if type(coeffs) is np.ndarray:
                 coeffs = coeffs.tolist()   # Python floats: numpy scalars are slow
@@ -876,18 +885,18 @@ def stationary_stable(r, p, psi, eps, beta, coeffs):
             C_6_2 = coeffs[19]
             S_6_2 = coeffs[20]
             C_6_0 = coeffs[21]
-            tc1 = math.cos(psi)
-            ts1 = math.sin(psi)
-            tc2 = math.cos(2.0*psi)
-            ts2 = math.sin(2.0*psi)
-            tc3 = math.cos(3.0*psi)
-            ts3 = math.sin(3.0*psi)
-            tc4 = math.cos(4.0*psi)
-            ts4 = math.sin(4.0*psi)
-            tc5 = math.cos(5.0*psi)
-            ts5 = math.sin(5.0*psi)
-            tc6 = math.cos(6.0*psi)
-            ts6 = math.sin(6.0*psi)
+            tc1 = _m_cos(psi)
+            ts1 = _m_sin(psi)
+            tc2 = _m_cos(2.0*psi)
+            ts2 = _m_sin(2.0*psi)
+            tc3 = _m_cos(3.0*psi)
+            ts3 = _m_sin(3.0*psi)
+            tc4 = _m_cos(4.0*psi)
+            ts4 = _m_sin(4.0*psi)
+            tc5 = _m_cos(5.0*psi)
+            ts5 = _m_sin(5.0*psi)
+            tc6 = _m_cos(6.0*psi)
+            ts6 = _m_sin(6.0*psi)
             t0 = (r*r)
             t1 = (eps*eps)
             t2 = beta*t1
@@ -1155,8 +1164,9 @@ def series_coefficients_packed(psi0, beta, coeffs):
 
     Implements be:eq16, be:eq19, be:p2, be:r2, be:psi2, be:p3, be:r3, be:psi3.  Operation count (after CSE): 212.
     """
-    if type(psi0) is float and type(beta) is float and _float_point(coeffs):
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(psi0) is type(beta) is float and _float_point(coeffs):
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             if type(coeffs) is np.ndarray:
                 coeffs = coeffs.tolist()   # Python floats: numpy scalars are slow
@@ -1180,18 +1190,18 @@ def series_coefficients_packed(psi0, beta, coeffs):
             S_6_4 = coeffs[18]
             C_6_2 = coeffs[19]
             S_6_2 = coeffs[20]
-            tc1 = math.cos(psi0)
-            ts1 = math.sin(psi0)
-            tc2 = math.cos(2.0*psi0)
-            ts2 = math.sin(2.0*psi0)
-            tc3 = math.cos(3.0*psi0)
-            ts3 = math.sin(3.0*psi0)
-            tc4 = math.cos(4.0*psi0)
-            ts4 = math.sin(4.0*psi0)
-            tc5 = math.cos(5.0*psi0)
-            ts5 = math.sin(5.0*psi0)
-            tc6 = math.cos(6.0*psi0)
-            ts6 = math.sin(6.0*psi0)
+            tc1 = _m_cos(psi0)
+            ts1 = _m_sin(psi0)
+            tc2 = _m_cos(2.0*psi0)
+            ts2 = _m_sin(2.0*psi0)
+            tc3 = _m_cos(3.0*psi0)
+            ts3 = _m_sin(3.0*psi0)
+            tc4 = _m_cos(4.0*psi0)
+            ts4 = _m_sin(4.0*psi0)
+            tc5 = _m_cos(5.0*psi0)
+            ts5 = _m_sin(5.0*psi0)
+            tc6 = _m_cos(6.0*psi0)
+            ts6 = _m_sin(6.0*psi0)
             d3_0 = -6.0*C_3_1*tc1 + 60.0*C_3_3*tc3 + 6.0*S_3_1*ts1 - 60.0*S_3_3*ts3
             e3_1 = C_3_1*tc1 - 90.0*C_3_3*tc3 - S_3_1*ts1 + 90.0*S_3_3*ts3
             e3_2 = -C_3_1*ts1 + 270.0*C_3_3*ts3 - S_3_1*tc1 + 270.0*S_3_3*tc3
@@ -1349,8 +1359,9 @@ def point_mass_coefficients(xi, eta, zeta):
 
     Implements be:delta, be:C20-C22.  Operation count (after CSE): 317.
     """
-    if type(xi) is float and type(eta) is float and type(zeta) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(xi) is type(eta) is type(zeta) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = (eta*eta)
             t1 = (xi*xi)

@@ -15,6 +15,7 @@ predicate, a tuple of floats for several outputs, an ndarray for a matrix).
 """
 import math
 import struct
+from math import cos as _m_cos, sin as _m_sin, sqrt as _m_sqrt   # fast-path aliases
 
 import numpy as np
 
@@ -122,37 +123,38 @@ def gravity_gradient_F1(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Implements dm:A.1, dm:eq3, dm:A.11.  Operation count (after CSE): 301.
     """
-    if type(L1) is float and type(L2) is float and type(L3) is float and type(l1) is float and type(l2) is float and type(l3) is float and type(l) is float and type(g) is float and type(h) is float and type(a) is float and type(e) is float and type(i) is float and type(A) is float and type(B) is float and type(C) is float and type(mu) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(L1) is type(L2) is type(L3) is type(l1) is type(l2) is type(l3) is type(l) is type(g) is type(h) is type(a) is type(e) is type(i) is type(A) is type(B) is type(C) is type(mu) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
-            t1 = math.cos(l1)
-            t2 = math.sin(l1)
-            t3 = math.cos(l2)
-            t4 = math.sin(l2)
-            t5 = math.cos(l3)
-            t6 = math.sin(l3)
+            t1 = _m_cos(l1)
+            t2 = _m_sin(l1)
+            t3 = _m_cos(l2)
+            t4 = _m_sin(l2)
+            t5 = _m_cos(l3)
+            t6 = _m_sin(l3)
             iL2 = 1.0/(L2)
             cJ = L1*iL2
-            sJ = math.sqrt(1.0 - (cJ*cJ))
+            sJ = _m_sqrt(1.0 - (cJ*cJ))
             cI = L3*iL2
-            sI = math.sqrt(1.0 - (cI*cI))
-            o7 = math.cos(l)
-            o8 = math.cos(2.0*l)
-            o9 = math.cos(3.0*l)
-            o10 = math.sin(l)
-            o11 = math.sin(2.0*l)
-            o12 = math.sin(3.0*l)
+            sI = _m_sqrt(1.0 - (cI*cI))
+            o7 = _m_cos(l)
+            o8 = _m_cos(2.0*l)
+            o9 = _m_cos(3.0*l)
+            o10 = _m_sin(l)
+            o11 = _m_sin(2.0*l)
+            o12 = _m_sin(3.0*l)
             o13 = 3.0*e*o7 + 1.0
             o14 = -1.0/2.0*e*o7 + (7.0/2.0)*e*o9 + o8
             o15 = -1.0/2.0*e*o10 + (7.0/2.0)*e*o12 + o11
-            o16 = math.cos(2.0*g)
-            o17 = math.sin(2.0*g)
+            o16 = _m_cos(2.0*g)
+            o17 = _m_sin(2.0*g)
             o18 = o14*o16 - o15*o17
             o19 = o14*o17 + o15*o16
-            o20 = math.cos(h)
-            o21 = math.sin(h)
-            o22 = math.cos(i)
-            o23 = math.sin(i)
+            o20 = _m_cos(h)
+            o21 = _m_sin(h)
+            o22 = _m_cos(i)
+            o23 = _m_sin(i)
             o24 = -o21*o22
             o25 = o20*o22
             S26 = (1.0/2.0)*o13*(o20*o20) + (1.0/2.0)*o13*(o24*o24) + (1.0/2.0)*o18*(o20*o20) - 1.0/2.0*o18*(o24*o24) + o19*o20*o24
@@ -348,37 +350,38 @@ def hamiltonian(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Implements dm:A.7, dm:A.10.  Operation count (after CSE): 349.
     """
-    if type(L1) is float and type(L2) is float and type(L3) is float and type(l1) is float and type(l2) is float and type(l3) is float and type(l) is float and type(g) is float and type(h) is float and type(a) is float and type(e) is float and type(i) is float and type(A) is float and type(B) is float and type(C) is float and type(mu) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(L1) is type(L2) is type(L3) is type(l1) is type(l2) is type(l3) is type(l) is type(g) is type(h) is type(a) is type(e) is type(i) is type(A) is type(B) is type(C) is type(mu) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
-            t1 = math.cos(l1)
-            t2 = math.sin(l1)
-            t3 = math.cos(l2)
-            t4 = math.sin(l2)
-            t5 = math.cos(l3)
-            t6 = math.sin(l3)
+            t1 = _m_cos(l1)
+            t2 = _m_sin(l1)
+            t3 = _m_cos(l2)
+            t4 = _m_sin(l2)
+            t5 = _m_cos(l3)
+            t6 = _m_sin(l3)
             iL2 = 1.0/(L2)
             cJ = L1*iL2
-            sJ = math.sqrt(1.0 - (cJ*cJ))
+            sJ = _m_sqrt(1.0 - (cJ*cJ))
             cI = L3*iL2
-            sI = math.sqrt(1.0 - (cI*cI))
-            o7 = math.cos(l)
-            o8 = math.cos(2.0*l)
-            o9 = math.cos(3.0*l)
-            o10 = math.sin(l)
-            o11 = math.sin(2.0*l)
-            o12 = math.sin(3.0*l)
+            sI = _m_sqrt(1.0 - (cI*cI))
+            o7 = _m_cos(l)
+            o8 = _m_cos(2.0*l)
+            o9 = _m_cos(3.0*l)
+            o10 = _m_sin(l)
+            o11 = _m_sin(2.0*l)
+            o12 = _m_sin(3.0*l)
             o13 = 3.0*e*o7 + 1.0
             o14 = -1.0/2.0*e*o7 + (7.0/2.0)*e*o9 + o8
             o15 = -1.0/2.0*e*o10 + (7.0/2.0)*e*o12 + o11
-            o16 = math.cos(2.0*g)
-            o17 = math.sin(2.0*g)
+            o16 = _m_cos(2.0*g)
+            o17 = _m_sin(2.0*g)
             o18 = o14*o16 - o15*o17
             o19 = o14*o17 + o15*o16
-            o20 = math.cos(h)
-            o21 = math.sin(h)
-            o22 = math.cos(i)
-            o23 = math.sin(i)
+            o20 = _m_cos(h)
+            o21 = _m_sin(h)
+            o22 = _m_cos(i)
+            o23 = _m_sin(i)
             o24 = -o21*o22
             o25 = o20*o22
             S26 = (1.0/2.0)*o13*(o20*o20) + (1.0/2.0)*o13*(o24*o24) + (1.0/2.0)*o18*(o20*o20) - 1.0/2.0*o18*(o24*o24) + o19*o20*o24
@@ -422,7 +425,7 @@ def hamiltonian(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
             V64 = R55*S26 + R56*S27 + R57*S28
             V65 = R55*S27 + R56*S29 + R57*S30
             V66 = R55*S28 + R56*S30 + R57*S31
-            return -1.0/2.0*o13*o32 + o34*(R49*V58 + R50*V59 + R51*V60) + o35*(R52*V61 + R53*V62 + R54*V63) + o36*(R55*V64 + R56*V65 + R57*V66) + (1.0/2.0)*(L1*L1)/C - 1.0/4.0*(L1*L1)*math.cos(2.0*l1)/B - 1.0/4.0*(L1*L1)/B + (1.0/4.0)*(L2*L2)*math.cos(2.0*l1)/B + (1.0/4.0)*(L2*L2)/B + (1.0/4.0)*(L1*L1)*math.cos(2.0*l1)/A - 1.0/4.0*(L1*L1)/A - 1.0/4.0*(L2*L2)*math.cos(2.0*l1)/A + (1.0/4.0)*(L2*L2)/A
+            return -1.0/2.0*o13*o32 + o34*(R49*V58 + R50*V59 + R51*V60) + o35*(R52*V61 + R53*V62 + R54*V63) + o36*(R55*V64 + R56*V65 + R57*V66) + (1.0/2.0)*(L1*L1)/C - 1.0/4.0*(L1*L1)*_m_cos(2.0*l1)/B - 1.0/4.0*(L1*L1)/B + (1.0/4.0)*(L2*L2)*_m_cos(2.0*l1)/B + (1.0/4.0)*(L2*L2)/B + (1.0/4.0)*(L1*L1)*_m_cos(2.0*l1)/A - 1.0/4.0*(L1*L1)/A - 1.0/4.0*(L2*L2)*_m_cos(2.0*l1)/A + (1.0/4.0)*(L2*L2)/A
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
             return _as_scalar(_hamiltonian_array(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu))
     if _scalar_point((L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu, ), ()):
@@ -578,39 +581,40 @@ def equations_of_motion(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Implements dm:eq5-7.  Operation count (after CSE): 1135.
     """
-    if type(L1) is float and type(L2) is float and type(L3) is float and type(l1) is float and type(l2) is float and type(l3) is float and type(l) is float and type(g) is float and type(h) is float and type(a) is float and type(e) is float and type(i) is float and type(A) is float and type(B) is float and type(C) is float and type(mu) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(L1) is type(L2) is type(L3) is type(l1) is type(l2) is type(l3) is type(l) is type(g) is type(h) is type(a) is type(e) is type(i) is type(A) is type(B) is type(C) is type(mu) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
-            t1 = math.cos(l1)
-            t2 = math.sin(l1)
-            t3 = math.cos(l2)
-            t4 = math.sin(l2)
-            t5 = math.cos(l3)
-            t6 = math.sin(l3)
+            t1 = _m_cos(l1)
+            t2 = _m_sin(l1)
+            t3 = _m_cos(l2)
+            t4 = _m_sin(l2)
+            t5 = _m_cos(l3)
+            t6 = _m_sin(l3)
             iL2 = 1.0/(L2)
             cJ = L1*iL2
-            sJ = math.sqrt(1.0 - (cJ*cJ))
+            sJ = _m_sqrt(1.0 - (cJ*cJ))
             isJ = 1.0/(sJ)
             cI = L3*iL2
-            sI = math.sqrt(1.0 - (cI*cI))
+            sI = _m_sqrt(1.0 - (cI*cI))
             isI = 1.0/(sI)
-            o7 = math.cos(l)
-            o8 = math.cos(2.0*l)
-            o9 = math.cos(3.0*l)
-            o10 = math.sin(l)
-            o11 = math.sin(2.0*l)
-            o12 = math.sin(3.0*l)
+            o7 = _m_cos(l)
+            o8 = _m_cos(2.0*l)
+            o9 = _m_cos(3.0*l)
+            o10 = _m_sin(l)
+            o11 = _m_sin(2.0*l)
+            o12 = _m_sin(3.0*l)
             o13 = 3.0*e*o7 + 1.0
             o14 = -1.0/2.0*e*o7 + (7.0/2.0)*e*o9 + o8
             o15 = -1.0/2.0*e*o10 + (7.0/2.0)*e*o12 + o11
-            o16 = math.cos(2.0*g)
-            o17 = math.sin(2.0*g)
+            o16 = _m_cos(2.0*g)
+            o17 = _m_sin(2.0*g)
             o18 = o14*o16 - o15*o17
             o19 = o14*o17 + o15*o16
-            o20 = math.cos(h)
-            o21 = math.sin(h)
-            o22 = math.cos(i)
-            o23 = math.sin(i)
+            o20 = _m_cos(h)
+            o21 = _m_sin(h)
+            o22 = _m_cos(i)
+            o23 = _m_sin(i)
             o24 = -o21*o22
             o25 = o20*o22
             S26 = (1.0/2.0)*o13*(o20*o20) + (1.0/2.0)*o13*(o24*o24) + (1.0/2.0)*o18*(o20*o20) - 1.0/2.0*o18*(o24*o24) + o19*o20*o24
@@ -800,7 +804,7 @@ def equations_of_motion(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
             V210 = R202*S26 + R203*S27
             V211 = R202*S27 + R203*S29
             V212 = R202*S28 + R203*S30
-            return (o34*(R49*V76 + R50*V77 + R51*V78) + o34*(R67*V85 + R68*V86 + R69*V87) + o35*(R52*V79 + R53*V80 + R54*V81) + o35*(R70*V88 + R71*V89 + R72*V90) + o36*(R55*V82 + R56*V83 + R57*V84) + o36*(R73*V91 + R74*V92 + R75*V93) + L1/C - 1.0/2.0*L1*math.cos(2.0*l1)/B - 1.0/2.0*L1/B + (1.0/2.0)*L1*math.cos(2.0*l1)/A - 1.0/2.0*L1/A, -o34*(R100*V85 + R101*V86 + R102*V87) - o34*(R49*V106 + R50*V107 + R51*V108) - o35*(R103*V88 + R104*V89 + R105*V90) - o35*(R52*V109 + R53*V110 + R54*V111) - 1.0/2.0*(L1*L1)*math.sin(2.0*l1)/B + (1.0/2.0)*(L2*L2)*math.sin(2.0*l1)/B + (1.0/2.0)*(L1*L1)*math.sin(2.0*l1)/A - 1.0/2.0*(L2*L2)*math.sin(2.0*l1)/A, o34*(R128*V85 + R129*V86 + R130*V87) + o34*(R49*V137 + R50*V138 + R51*V139) + o35*(R131*V88 + R132*V89 + R133*V90) + o35*(R52*V140 + R53*V141 + R54*V142) + o36*(R134*V91 + R135*V92 + R136*V93) + o36*(R55*V143 + R56*V144 + R57*V145) + (1.0/2.0)*L2*math.cos(2.0*l1)/B + (1.0/2.0)*L2/B - 1.0/2.0*L2*math.cos(2.0*l1)/A + (1.0/2.0)*L2/A, -o34*(R152*V85 + R153*V86 + R154*V87) - o34*(R49*V161 + R50*V162 + R51*V163) - o35*(R155*V88 + R156*V89 + R157*V90) - o35*(R52*V164 + R53*V165 + R54*V166) - o36*(R158*V91 + R159*V92 + R160*V93) - o36*(R55*V167 + R56*V168 + R57*V169), o34*(R175*V85 + R176*V86 + R177*V87) + o34*(R49*V184 + R50*V185 + R51*V186) + o35*(R178*V88 + R179*V89 + R180*V90) + o35*(R52*V187 + R53*V188 + R54*V189) + o36*(R181*V91 + R182*V92 + R183*V93) + o36*(R55*V190 + R56*V191 + R57*V192), -o34*(R198*V85 + R199*V86) - o34*(R49*V204 + R50*V205 + R51*V206) - o35*(R200*V88 + R201*V89) - o35*(R52*V207 + R53*V208 + R54*V209) - o36*(R202*V91 + R203*V92) - o36*(R55*V210 + R56*V211 + R57*V212), )
+            return (o34*(R49*V76 + R50*V77 + R51*V78) + o34*(R67*V85 + R68*V86 + R69*V87) + o35*(R52*V79 + R53*V80 + R54*V81) + o35*(R70*V88 + R71*V89 + R72*V90) + o36*(R55*V82 + R56*V83 + R57*V84) + o36*(R73*V91 + R74*V92 + R75*V93) + L1/C - 1.0/2.0*L1*_m_cos(2.0*l1)/B - 1.0/2.0*L1/B + (1.0/2.0)*L1*_m_cos(2.0*l1)/A - 1.0/2.0*L1/A, -o34*(R100*V85 + R101*V86 + R102*V87) - o34*(R49*V106 + R50*V107 + R51*V108) - o35*(R103*V88 + R104*V89 + R105*V90) - o35*(R52*V109 + R53*V110 + R54*V111) - 1.0/2.0*(L1*L1)*_m_sin(2.0*l1)/B + (1.0/2.0)*(L2*L2)*_m_sin(2.0*l1)/B + (1.0/2.0)*(L1*L1)*_m_sin(2.0*l1)/A - 1.0/2.0*(L2*L2)*_m_sin(2.0*l1)/A, o34*(R128*V85 + R129*V86 + R130*V87) + o34*(R49*V137 + R50*V138 + R51*V139) + o35*(R131*V88 + R132*V89 + R133*V90) + o35*(R52*V140 + R53*V141 + R54*V142) + o36*(R134*V91 + R135*V92 + R136*V93) + o36*(R55*V143 + R56*V144 + R57*V145) + (1.0/2.0)*L2*_m_cos(2.0*l1)/B + (1.0/2.0)*L2/B - 1.0/2.0*L2*_m_cos(2.0*l1)/A + (1.0/2.0)*L2/A, -o34*(R152*V85 + R153*V86 + R154*V87) - o34*(R49*V161 + R50*V162 + R51*V163) - o35*(R155*V88 + R156*V89 + R157*V90) - o35*(R52*V164 + R53*V165 + R54*V166) - o36*(R158*V91 + R159*V92 + R160*V93) - o36*(R55*V167 + R56*V168 + R57*V169), o34*(R175*V85 + R176*V86 + R177*V87) + o34*(R49*V184 + R50*V185 + R51*V186) + o35*(R178*V88 + R179*V89 + R180*V90) + o35*(R52*V187 + R53*V188 + R54*V189) + o36*(R181*V91 + R182*V92 + R183*V93) + o36*(R55*V190 + R56*V191 + R57*V192), -o34*(R198*V85 + R199*V86) - o34*(R49*V204 + R50*V205 + R51*V206) - o35*(R200*V88 + R201*V89) - o35*(R52*V207 + R53*V208 + R54*V209) - o36*(R202*V91 + R203*V92) - o36*(R55*V210 + R56*V211 + R57*V212), )
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
             return _as_scalar(_equations_of_motion_array(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu))
     if _scalar_point((L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu, ), ()):
@@ -1135,39 +1139,40 @@ def hessian(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Implements dm:eq9.  Operation count (after CSE): 2750.
     """
-    if type(L1) is float and type(L2) is float and type(L3) is float and type(l1) is float and type(l2) is float and type(l3) is float and type(l) is float and type(g) is float and type(h) is float and type(a) is float and type(e) is float and type(i) is float and type(A) is float and type(B) is float and type(C) is float and type(mu) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(L1) is type(L2) is type(L3) is type(l1) is type(l2) is type(l3) is type(l) is type(g) is type(h) is type(a) is type(e) is type(i) is type(A) is type(B) is type(C) is type(mu) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
-            t1 = math.cos(l1)
-            t2 = math.sin(l1)
-            t3 = math.cos(l2)
-            t4 = math.sin(l2)
-            t5 = math.cos(l3)
-            t6 = math.sin(l3)
+            t1 = _m_cos(l1)
+            t2 = _m_sin(l1)
+            t3 = _m_cos(l2)
+            t4 = _m_sin(l2)
+            t5 = _m_cos(l3)
+            t6 = _m_sin(l3)
             iL2 = 1.0/(L2)
             cJ = L1*iL2
-            sJ = math.sqrt(1.0 - (cJ*cJ))
+            sJ = _m_sqrt(1.0 - (cJ*cJ))
             isJ = 1.0/(sJ)
             cI = L3*iL2
-            sI = math.sqrt(1.0 - (cI*cI))
+            sI = _m_sqrt(1.0 - (cI*cI))
             isI = 1.0/(sI)
-            o7 = math.cos(l)
-            o8 = math.cos(2.0*l)
-            o9 = math.cos(3.0*l)
-            o10 = math.sin(l)
-            o11 = math.sin(2.0*l)
-            o12 = math.sin(3.0*l)
+            o7 = _m_cos(l)
+            o8 = _m_cos(2.0*l)
+            o9 = _m_cos(3.0*l)
+            o10 = _m_sin(l)
+            o11 = _m_sin(2.0*l)
+            o12 = _m_sin(3.0*l)
             o13 = 3.0*e*o7 + 1.0
             o14 = -1.0/2.0*e*o7 + (7.0/2.0)*e*o9 + o8
             o15 = -1.0/2.0*e*o10 + (7.0/2.0)*e*o12 + o11
-            o16 = math.cos(2.0*g)
-            o17 = math.sin(2.0*g)
+            o16 = _m_cos(2.0*g)
+            o17 = _m_sin(2.0*g)
             o18 = o14*o16 - o15*o17
             o19 = o14*o17 + o15*o16
-            o20 = math.cos(h)
-            o21 = math.sin(h)
-            o22 = math.cos(i)
-            o23 = math.sin(i)
+            o20 = _m_cos(h)
+            o21 = _m_sin(h)
+            o22 = _m_cos(i)
+            o23 = _m_sin(i)
             o24 = -o21*o22
             o25 = o20*o22
             S26 = (1.0/2.0)*o13*(o20*o20) + (1.0/2.0)*o13*(o24*o24) + (1.0/2.0)*o18*(o20*o20) - 1.0/2.0*o18*(o24*o24) + o19*o20*o24
@@ -1532,7 +1537,7 @@ def hessian(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
             V385 = R375*S27 + R376*S29 + R377*S30
             V386 = R375*S28 + R376*S30 + R377*S31
             out = np.zeros((4, 4))
-            _HESSIAN_LAYOUT.pack_into(out, 0, o34*(R49*V73 + R50*V74 + R51*V75) + o34*(R64*V106 + R65*V107 + R66*V108) + 2.0*o34*(R88*V97 + R89*V98 + R90*V99) + o35*(R52*V76 + R53*V77 + R54*V78) + o35*(R67*V109 + R68*V110 + R69*V111) + 2.0*o35*(R91*V100 + R92*V101 + R93*V102) + o36*(R55*V79 + R56*V80 + R57*V81) + o36*(R70*V112 + R71*V113 + R72*V114) + 2.0*o36*(R94*V103 + R95*V104 + R96*V105), o34*(R129*V106 + R130*V107 + R131*V108) + o34*(R155*V97 + R156*V98 + R157*V99) + o34*(R49*V138 + R50*V139 + R51*V140) + o34*(R88*V164 + R89*V165 + R90*V166) + o35*(R132*V109 + R133*V110 + R134*V111) + o35*(R158*V100 + R159*V101 + R160*V102) + o35*(R52*V141 + R53*V142 + R54*V143) + o35*(R91*V167 + R92*V168 + R93*V169) + o36*(R135*V112 + R136*V113 + R137*V114) + o36*(R161*V103 + R162*V104 + R163*V105) + o36*(R55*V144 + R56*V145 + R57*V146) + o36*(R94*V170 + R95*V171 + R96*V172), o34*(R178*V106 + R179*V107) + o34*(R193*V97 + R194*V98) + o34*(R49*V184 + R50*V185 + R51*V186) + o34*(R88*V199 + R89*V200 + R90*V201) + o35*(R180*V109 + R181*V110) + o35*(R195*V100 + R196*V101) + o35*(R52*V187 + R53*V188 + R54*V189) + o35*(R91*V202 + R92*V203 + R93*V204) + o36*(R182*V112 + R183*V113) + o36*(R197*V103 + R198*V104) + o36*(R55*V190 + R56*V191 + R57*V192) + o36*(R94*V205 + R95*V206 + R96*V207), o34*(R213*V106 + R214*V107 + R215*V108) + o34*(R231*V97 + R232*V98 + R233*V99) + o34*(R49*V222 + R50*V223 + R51*V224) + o34*(R88*V240 + R89*V241 + R90*V242) + o35*(R216*V109 + R217*V110 + R218*V111) + o35*(R234*V100 + R235*V101 + R236*V102) + o35*(R52*V225 + R53*V226 + R54*V227) + o35*(R91*V243 + R92*V244 + R93*V245) + o36*(R219*V112 + R220*V113 + R221*V114) + o36*(R237*V103 + R238*V104 + R239*V105) + o36*(R55*V228 + R56*V229 + R57*V230) + o36*(R94*V246 + R95*V247 + R96*V248), o34*(R129*V106 + R130*V107 + R131*V108) + o34*(R155*V97 + R156*V98 + R157*V99) + o34*(R49*V138 + R50*V139 + R51*V140) + o34*(R88*V164 + R89*V165 + R90*V166) + o35*(R132*V109 + R133*V110 + R134*V111) + o35*(R158*V100 + R159*V101 + R160*V102) + o35*(R52*V141 + R53*V142 + R54*V143) + o35*(R91*V167 + R92*V168 + R93*V169) + o36*(R135*V112 + R136*V113 + R137*V114) + o36*(R161*V103 + R162*V104 + R163*V105) + o36*(R55*V144 + R56*V145 + R57*V146) + o36*(R94*V170 + R95*V171 + R96*V172), 2.0*o34*(R155*V164 + R156*V165 + R157*V166) + o34*(R265*V106 + R266*V107 + R267*V108) + o34*(R49*V274 + R50*V275 + R51*V276) + 2.0*o35*(R158*V167 + R159*V168 + R160*V169) + o35*(R268*V109 + R269*V110 + R270*V111) + o35*(R52*V277 + R53*V278 + R54*V279) + 2.0*o36*(R161*V170 + R162*V171 + R163*V172) + o36*(R271*V112 + R272*V113 + R273*V114) + o36*(R55*V280 + R56*V281 + R57*V282) + (1.0/2.0)*(math.cos(2.0*l1)/B + 1.0/(B) - math.cos(2.0*l1)/A + 1.0/(A)), o34*(R193*V164 + R194*V165) + o34*(R287*V106 + R288*V107) + o34*(R155*V199 + R156*V200 + R157*V201) + o34*(R49*V293 + R50*V294 + R51*V295) + o35*(R195*V167 + R196*V168) + o35*(R289*V109 + R290*V110) + o35*(R158*V202 + R159*V203 + R160*V204) + o35*(R52*V296 + R53*V297 + R54*V298) + o36*(R197*V170 + R198*V171) + o36*(R291*V112 + R292*V113) + o36*(R161*V205 + R162*V206 + R163*V207) + o36*(R55*V299 + R56*V300 + R57*V301), o34*(R155*V240 + R156*V241 + R157*V242) + o34*(R231*V164 + R232*V165 + R233*V166) + o34*(R308*V106 + R309*V107 + R310*V108) + o34*(R49*V317 + R50*V318 + R51*V319) + o35*(R158*V243 + R159*V244 + R160*V245) + o35*(R234*V167 + R235*V168 + R236*V169) + o35*(R311*V109 + R312*V110 + R313*V111) + o35*(R52*V320 + R53*V321 + R54*V322) + o36*(R161*V246 + R162*V247 + R163*V248) + o36*(R237*V170 + R238*V171 + R239*V172) + o36*(R314*V112 + R315*V113 + R316*V114) + o36*(R55*V323 + R56*V324 + R57*V325), o34*(R178*V106 + R179*V107) + o34*(R193*V97 + R194*V98) + o34*(R49*V184 + R50*V185 + R51*V186) + o34*(R88*V199 + R89*V200 + R90*V201) + o35*(R180*V109 + R181*V110) + o35*(R195*V100 + R196*V101) + o35*(R52*V187 + R53*V188 + R54*V189) + o35*(R91*V202 + R92*V203 + R93*V204) + o36*(R182*V112 + R183*V113) + o36*(R197*V103 + R198*V104) + o36*(R55*V190 + R56*V191 + R57*V192) + o36*(R94*V205 + R95*V206 + R96*V207), o34*(R193*V164 + R194*V165) + o34*(R287*V106 + R288*V107) + o34*(R155*V199 + R156*V200 + R157*V201) + o34*(R49*V293 + R50*V294 + R51*V295) + o35*(R195*V167 + R196*V168) + o35*(R289*V109 + R290*V110) + o35*(R158*V202 + R159*V203 + R160*V204) + o35*(R52*V296 + R53*V297 + R54*V298) + o36*(R197*V170 + R198*V171) + o36*(R291*V112 + R292*V113) + o36*(R161*V205 + R162*V206 + R163*V207) + o36*(R55*V299 + R56*V300 + R57*V301), 2.0*o34*(R193*V199 + R194*V200) + o34*(R332*V106 + R333*V107) + o34*(R49*V338 + R50*V339 + R51*V340) + 2.0*o35*(R195*V202 + R196*V203) + o35*(R334*V109 + R335*V110) + o35*(R52*V341 + R53*V342 + R54*V343) + 2.0*o36*(R197*V205 + R198*V206) + o36*(R336*V112 + R337*V113) + o36*(R55*V344 + R56*V345 + R57*V346), o34*(R193*V240 + R194*V241) + o34*(R351*V106 + R352*V107) + o34*(R231*V199 + R232*V200 + R233*V201) + o34*(R49*V357 + R50*V358 + R51*V359) + o35*(R195*V243 + R196*V244) + o35*(R353*V109 + R354*V110) + o35*(R234*V202 + R235*V203 + R236*V204) + o35*(R52*V360 + R53*V361 + R54*V362) + o36*(R197*V246 + R198*V247) + o36*(R355*V112 + R356*V113) + o36*(R237*V205 + R238*V206 + R239*V207) + o36*(R55*V363 + R56*V364 + R57*V365), o34*(R213*V106 + R214*V107 + R215*V108) + o34*(R231*V97 + R232*V98 + R233*V99) + o34*(R49*V222 + R50*V223 + R51*V224) + o34*(R88*V240 + R89*V241 + R90*V242) + o35*(R216*V109 + R217*V110 + R218*V111) + o35*(R234*V100 + R235*V101 + R236*V102) + o35*(R52*V225 + R53*V226 + R54*V227) + o35*(R91*V243 + R92*V244 + R93*V245) + o36*(R219*V112 + R220*V113 + R221*V114) + o36*(R237*V103 + R238*V104 + R239*V105) + o36*(R55*V228 + R56*V229 + R57*V230) + o36*(R94*V246 + R95*V247 + R96*V248), o34*(R155*V240 + R156*V241 + R157*V242) + o34*(R231*V164 + R232*V165 + R233*V166) + o34*(R308*V106 + R309*V107 + R310*V108) + o34*(R49*V317 + R50*V318 + R51*V319) + o35*(R158*V243 + R159*V244 + R160*V245) + o35*(R234*V167 + R235*V168 + R236*V169) + o35*(R311*V109 + R312*V110 + R313*V111) + o35*(R52*V320 + R53*V321 + R54*V322) + o36*(R161*V246 + R162*V247 + R163*V248) + o36*(R237*V170 + R238*V171 + R239*V172) + o36*(R314*V112 + R315*V113 + R316*V114) + o36*(R55*V323 + R56*V324 + R57*V325), o34*(R193*V240 + R194*V241) + o34*(R351*V106 + R352*V107) + o34*(R231*V199 + R232*V200 + R233*V201) + o34*(R49*V357 + R50*V358 + R51*V359) + o35*(R195*V243 + R196*V244) + o35*(R353*V109 + R354*V110) + o35*(R234*V202 + R235*V203 + R236*V204) + o35*(R52*V360 + R53*V361 + R54*V362) + o36*(R197*V246 + R198*V247) + o36*(R355*V112 + R356*V113) + o36*(R237*V205 + R238*V206 + R239*V207) + o36*(R55*V363 + R56*V364 + R57*V365), 2.0*o34*(R231*V240 + R232*V241 + R233*V242) + o34*(R369*V106 + R370*V107 + R371*V108) + o34*(R49*V378 + R50*V379 + R51*V380) + 2.0*o35*(R234*V243 + R235*V244 + R236*V245) + o35*(R372*V109 + R373*V110 + R374*V111) + o35*(R52*V381 + R53*V382 + R54*V383) + 2.0*o36*(R237*V246 + R238*V247 + R239*V248) + o36*(R375*V112 + R376*V113 + R377*V114) + o36*(R55*V384 + R56*V385 + R57*V386))
+            _HESSIAN_LAYOUT.pack_into(out, 0, o34*(R49*V73 + R50*V74 + R51*V75) + o34*(R64*V106 + R65*V107 + R66*V108) + 2.0*o34*(R88*V97 + R89*V98 + R90*V99) + o35*(R52*V76 + R53*V77 + R54*V78) + o35*(R67*V109 + R68*V110 + R69*V111) + 2.0*o35*(R91*V100 + R92*V101 + R93*V102) + o36*(R55*V79 + R56*V80 + R57*V81) + o36*(R70*V112 + R71*V113 + R72*V114) + 2.0*o36*(R94*V103 + R95*V104 + R96*V105), o34*(R129*V106 + R130*V107 + R131*V108) + o34*(R155*V97 + R156*V98 + R157*V99) + o34*(R49*V138 + R50*V139 + R51*V140) + o34*(R88*V164 + R89*V165 + R90*V166) + o35*(R132*V109 + R133*V110 + R134*V111) + o35*(R158*V100 + R159*V101 + R160*V102) + o35*(R52*V141 + R53*V142 + R54*V143) + o35*(R91*V167 + R92*V168 + R93*V169) + o36*(R135*V112 + R136*V113 + R137*V114) + o36*(R161*V103 + R162*V104 + R163*V105) + o36*(R55*V144 + R56*V145 + R57*V146) + o36*(R94*V170 + R95*V171 + R96*V172), o34*(R178*V106 + R179*V107) + o34*(R193*V97 + R194*V98) + o34*(R49*V184 + R50*V185 + R51*V186) + o34*(R88*V199 + R89*V200 + R90*V201) + o35*(R180*V109 + R181*V110) + o35*(R195*V100 + R196*V101) + o35*(R52*V187 + R53*V188 + R54*V189) + o35*(R91*V202 + R92*V203 + R93*V204) + o36*(R182*V112 + R183*V113) + o36*(R197*V103 + R198*V104) + o36*(R55*V190 + R56*V191 + R57*V192) + o36*(R94*V205 + R95*V206 + R96*V207), o34*(R213*V106 + R214*V107 + R215*V108) + o34*(R231*V97 + R232*V98 + R233*V99) + o34*(R49*V222 + R50*V223 + R51*V224) + o34*(R88*V240 + R89*V241 + R90*V242) + o35*(R216*V109 + R217*V110 + R218*V111) + o35*(R234*V100 + R235*V101 + R236*V102) + o35*(R52*V225 + R53*V226 + R54*V227) + o35*(R91*V243 + R92*V244 + R93*V245) + o36*(R219*V112 + R220*V113 + R221*V114) + o36*(R237*V103 + R238*V104 + R239*V105) + o36*(R55*V228 + R56*V229 + R57*V230) + o36*(R94*V246 + R95*V247 + R96*V248), o34*(R129*V106 + R130*V107 + R131*V108) + o34*(R155*V97 + R156*V98 + R157*V99) + o34*(R49*V138 + R50*V139 + R51*V140) + o34*(R88*V164 + R89*V165 + R90*V166) + o35*(R132*V109 + R133*V110 + R134*V111) + o35*(R158*V100 + R159*V101 + R160*V102) + o35*(R52*V141 + R53*V142 + R54*V143) + o35*(R91*V167 + R92*V168 + R93*V169) + o36*(R135*V112 + R136*V113 + R137*V114) + o36*(R161*V103 + R162*V104 + R163*V105) + o36*(R55*V144 + R56*V145 + R57*V146) + o36*(R94*V170 + R95*V171 + R96*V172), 2.0*o34*(R155*V164 + R156*V165 + R157*V166) + o34*(R265*V106 + R266*V107 + R267*V108) + o34*(R49*V274 + R50*V275 + R51*V276) + 2.0*o35*(R158*V167 + R159*V168 + R160*V169) + o35*(R268*V109 + R269*V110 + R270*V111) + o35*(R52*V277 + R53*V278 + R54*V279) + 2.0*o36*(R161*V170 + R162*V171 + R163*V172) + o36*(R271*V112 + R272*V113 + R273*V114) + o36*(R55*V280 + R56*V281 + R57*V282) + (1.0/2.0)*(_m_cos(2.0*l1)/B + 1.0/(B) - _m_cos(2.0*l1)/A + 1.0/(A)), o34*(R193*V164 + R194*V165) + o34*(R287*V106 + R288*V107) + o34*(R155*V199 + R156*V200 + R157*V201) + o34*(R49*V293 + R50*V294 + R51*V295) + o35*(R195*V167 + R196*V168) + o35*(R289*V109 + R290*V110) + o35*(R158*V202 + R159*V203 + R160*V204) + o35*(R52*V296 + R53*V297 + R54*V298) + o36*(R197*V170 + R198*V171) + o36*(R291*V112 + R292*V113) + o36*(R161*V205 + R162*V206 + R163*V207) + o36*(R55*V299 + R56*V300 + R57*V301), o34*(R155*V240 + R156*V241 + R157*V242) + o34*(R231*V164 + R232*V165 + R233*V166) + o34*(R308*V106 + R309*V107 + R310*V108) + o34*(R49*V317 + R50*V318 + R51*V319) + o35*(R158*V243 + R159*V244 + R160*V245) + o35*(R234*V167 + R235*V168 + R236*V169) + o35*(R311*V109 + R312*V110 + R313*V111) + o35*(R52*V320 + R53*V321 + R54*V322) + o36*(R161*V246 + R162*V247 + R163*V248) + o36*(R237*V170 + R238*V171 + R239*V172) + o36*(R314*V112 + R315*V113 + R316*V114) + o36*(R55*V323 + R56*V324 + R57*V325), o34*(R178*V106 + R179*V107) + o34*(R193*V97 + R194*V98) + o34*(R49*V184 + R50*V185 + R51*V186) + o34*(R88*V199 + R89*V200 + R90*V201) + o35*(R180*V109 + R181*V110) + o35*(R195*V100 + R196*V101) + o35*(R52*V187 + R53*V188 + R54*V189) + o35*(R91*V202 + R92*V203 + R93*V204) + o36*(R182*V112 + R183*V113) + o36*(R197*V103 + R198*V104) + o36*(R55*V190 + R56*V191 + R57*V192) + o36*(R94*V205 + R95*V206 + R96*V207), o34*(R193*V164 + R194*V165) + o34*(R287*V106 + R288*V107) + o34*(R155*V199 + R156*V200 + R157*V201) + o34*(R49*V293 + R50*V294 + R51*V295) + o35*(R195*V167 + R196*V168) + o35*(R289*V109 + R290*V110) + o35*(R158*V202 + R159*V203 + R160*V204) + o35*(R52*V296 + R53*V297 + R54*V298) + o36*(R197*V170 + R198*V171) + o36*(R291*V112 + R292*V113) + o36*(R161*V205 + R162*V206 + R163*V207) + o36*(R55*V299 + R56*V300 + R57*V301), 2.0*o34*(R193*V199 + R194*V200) + o34*(R332*V106 + R333*V107) + o34*(R49*V338 + R50*V339 + R51*V340) + 2.0*o35*(R195*V202 + R196*V203) + o35*(R334*V109 + R335*V110) + o35*(R52*V341 + R53*V342 + R54*V343) + 2.0*o36*(R197*V205 + R198*V206) + o36*(R336*V112 + R337*V113) + o36*(R55*V344 + R56*V345 + R57*V346), o34*(R193*V240 + R194*V241) + o34*(R351*V106 + R352*V107) + o34*(R231*V199 + R232*V200 + R233*V201) + o34*(R49*V357 + R50*V358 + R51*V359) + o35*(R195*V243 + R196*V244) + o35*(R353*V109 + R354*V110) + o35*(R234*V202 + R235*V203 + R236*V204) + o35*(R52*V360 + R53*V361 + R54*V362) + o36*(R197*V246 + R198*V247) + o36*(R355*V112 + R356*V113) + o36*(R237*V205 + R238*V206 + R239*V207) + o36*(R55*V363 + R56*V364 + R57*V365), o34*(R213*V106 + R214*V107 + R215*V108) + o34*(R231*V97 + R232*V98 + R233*V99) + o34*(R49*V222 + R50*V223 + R51*V224) + o34*(R88*V240 + R89*V241 + R90*V242) + o35*(R216*V109 + R217*V110 + R218*V111) + o35*(R234*V100 + R235*V101 + R236*V102) + o35*(R52*V225 + R53*V226 + R54*V227) + o35*(R91*V243 + R92*V244 + R93*V245) + o36*(R219*V112 + R220*V113 + R221*V114) + o36*(R237*V103 + R238*V104 + R239*V105) + o36*(R55*V228 + R56*V229 + R57*V230) + o36*(R94*V246 + R95*V247 + R96*V248), o34*(R155*V240 + R156*V241 + R157*V242) + o34*(R231*V164 + R232*V165 + R233*V166) + o34*(R308*V106 + R309*V107 + R310*V108) + o34*(R49*V317 + R50*V318 + R51*V319) + o35*(R158*V243 + R159*V244 + R160*V245) + o35*(R234*V167 + R235*V168 + R236*V169) + o35*(R311*V109 + R312*V110 + R313*V111) + o35*(R52*V320 + R53*V321 + R54*V322) + o36*(R161*V246 + R162*V247 + R163*V248) + o36*(R237*V170 + R238*V171 + R239*V172) + o36*(R314*V112 + R315*V113 + R316*V114) + o36*(R55*V323 + R56*V324 + R57*V325), o34*(R193*V240 + R194*V241) + o34*(R351*V106 + R352*V107) + o34*(R231*V199 + R232*V200 + R233*V201) + o34*(R49*V357 + R50*V358 + R51*V359) + o35*(R195*V243 + R196*V244) + o35*(R353*V109 + R354*V110) + o35*(R234*V202 + R235*V203 + R236*V204) + o35*(R52*V360 + R53*V361 + R54*V362) + o36*(R197*V246 + R198*V247) + o36*(R355*V112 + R356*V113) + o36*(R237*V205 + R238*V206 + R239*V207) + o36*(R55*V363 + R56*V364 + R57*V365), 2.0*o34*(R231*V240 + R232*V241 + R233*V242) + o34*(R369*V106 + R370*V107 + R371*V108) + o34*(R49*V378 + R50*V379 + R51*V380) + 2.0*o35*(R234*V243 + R235*V244 + R236*V245) + o35*(R372*V109 + R373*V110 + R374*V111) + o35*(R52*V381 + R53*V382 + R54*V383) + 2.0*o36*(R237*V246 + R238*V247 + R239*V248) + o36*(R375*V112 + R376*V113 + R377*V114) + o36*(R55*V384 + R56*V385 + R57*V386))
             return out
         except (ArithmeticError, ValueError):   # x/0, sqrt(x < 0), cos(inf): the array path's IEEE values
             return _as_scalar(_hessian_array(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu))
@@ -2077,39 +2082,40 @@ def derivatives3(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Implements dm:eq9.  Operation count (after CSE): 5640.
     """
-    if type(L1) is float and type(L2) is float and type(L3) is float and type(l1) is float and type(l2) is float and type(l3) is float and type(l) is float and type(g) is float and type(h) is float and type(a) is float and type(e) is float and type(i) is float and type(A) is float and type(B) is float and type(C) is float and type(mu) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(L1) is type(L2) is type(L3) is type(l1) is type(l2) is type(l3) is type(l) is type(g) is type(h) is type(a) is type(e) is type(i) is type(A) is type(B) is type(C) is type(mu) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
-            t1 = math.cos(l1)
-            t2 = math.sin(l1)
-            t3 = math.cos(l2)
-            t4 = math.sin(l2)
-            t5 = math.cos(l3)
-            t6 = math.sin(l3)
+            t1 = _m_cos(l1)
+            t2 = _m_sin(l1)
+            t3 = _m_cos(l2)
+            t4 = _m_sin(l2)
+            t5 = _m_cos(l3)
+            t6 = _m_sin(l3)
             iL2 = 1.0/(L2)
             cJ = L1*iL2
-            sJ = math.sqrt(1.0 - (cJ*cJ))
+            sJ = _m_sqrt(1.0 - (cJ*cJ))
             isJ = 1.0/(sJ)
             cI = L3*iL2
-            sI = math.sqrt(1.0 - (cI*cI))
+            sI = _m_sqrt(1.0 - (cI*cI))
             isI = 1.0/(sI)
-            o7 = math.cos(l)
-            o8 = math.cos(2.0*l)
-            o9 = math.cos(3.0*l)
-            o10 = math.sin(l)
-            o11 = math.sin(2.0*l)
-            o12 = math.sin(3.0*l)
+            o7 = _m_cos(l)
+            o8 = _m_cos(2.0*l)
+            o9 = _m_cos(3.0*l)
+            o10 = _m_sin(l)
+            o11 = _m_sin(2.0*l)
+            o12 = _m_sin(3.0*l)
             o13 = 3.0*e*o7 + 1.0
             o14 = -1.0/2.0*e*o7 + (7.0/2.0)*e*o9 + o8
             o15 = -1.0/2.0*e*o10 + (7.0/2.0)*e*o12 + o11
-            o16 = math.cos(2.0*g)
-            o17 = math.sin(2.0*g)
+            o16 = _m_cos(2.0*g)
+            o17 = _m_sin(2.0*g)
             o18 = o14*o16 - o15*o17
             o19 = o14*o17 + o15*o16
-            o20 = math.cos(h)
-            o21 = math.sin(h)
-            o22 = math.cos(i)
-            o23 = math.sin(i)
+            o20 = _m_cos(h)
+            o21 = _m_sin(h)
+            o22 = _m_cos(i)
+            o23 = _m_sin(i)
             o24 = -o21*o22
             o25 = o20*o22
             S26 = (1.0/2.0)*o13*(o20*o20) + (1.0/2.0)*o13*(o24*o24) + (1.0/2.0)*o18*(o20*o20) - 1.0/2.0*o18*(o24*o24) + o19*o20*o24
@@ -3858,39 +3864,40 @@ def derivatives4(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Implements dm:eq9.  Operation count (after CSE): 12598.
     """
-    if type(L1) is float and type(L2) is float and type(L3) is float and type(l1) is float and type(l2) is float and type(l3) is float and type(l) is float and type(g) is float and type(h) is float and type(a) is float and type(e) is float and type(i) is float and type(A) is float and type(B) is float and type(C) is float and type(mu) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(L1) is type(L2) is type(L3) is type(l1) is type(l2) is type(l3) is type(l) is type(g) is type(h) is type(a) is type(e) is type(i) is type(A) is type(B) is type(C) is type(mu) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
-            t1 = math.cos(l1)
-            t2 = math.sin(l1)
-            t3 = math.cos(l2)
-            t4 = math.sin(l2)
-            t5 = math.cos(l3)
-            t6 = math.sin(l3)
+            t1 = _m_cos(l1)
+            t2 = _m_sin(l1)
+            t3 = _m_cos(l2)
+            t4 = _m_sin(l2)
+            t5 = _m_cos(l3)
+            t6 = _m_sin(l3)
             iL2 = 1.0/(L2)
             cJ = L1*iL2
-            sJ = math.sqrt(1.0 - (cJ*cJ))
+            sJ = _m_sqrt(1.0 - (cJ*cJ))
             isJ = 1.0/(sJ)
             cI = L3*iL2
-            sI = math.sqrt(1.0 - (cI*cI))
+            sI = _m_sqrt(1.0 - (cI*cI))
             isI = 1.0/(sI)
-            o7 = math.cos(l)
-            o8 = math.cos(2.0*l)
-            o9 = math.cos(3.0*l)
-            o10 = math.sin(l)
-            o11 = math.sin(2.0*l)
-            o12 = math.sin(3.0*l)
+            o7 = _m_cos(l)
+            o8 = _m_cos(2.0*l)
+            o9 = _m_cos(3.0*l)
+            o10 = _m_sin(l)
+            o11 = _m_sin(2.0*l)
+            o12 = _m_sin(3.0*l)
             o13 = 3.0*e*o7 + 1.0
             o14 = -1.0/2.0*e*o7 + (7.0/2.0)*e*o9 + o8
             o15 = -1.0/2.0*e*o10 + (7.0/2.0)*e*o12 + o11
-            o16 = math.cos(2.0*g)
-            o17 = math.sin(2.0*g)
+            o16 = _m_cos(2.0*g)
+            o17 = _m_sin(2.0*g)
             o18 = o14*o16 - o15*o17
             o19 = o14*o17 + o15*o16
-            o20 = math.cos(h)
-            o21 = math.sin(h)
-            o22 = math.cos(i)
-            o23 = math.sin(i)
+            o20 = _m_cos(h)
+            o21 = _m_sin(h)
+            o22 = _m_cos(i)
+            o23 = _m_sin(i)
             o24 = -o21*o22
             o25 = o20*o22
             S26 = (1.0/2.0)*o13*(o20*o20) + (1.0/2.0)*o13*(o24*o24) + (1.0/2.0)*o18*(o20*o20) - 1.0/2.0*o18*(o24*o24) + o19*o20*o24
@@ -6900,8 +6907,9 @@ def normal_form4(alpha1, alpha2, h3, h4):
 
     Implements dm:eq38, dm:eq40, dm:eq41.  Operation count (after CSE): 743.
     """
-    if type(alpha1) is float and type(alpha2) is float and _float_point(h3) and _float_point(h4):
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(alpha1) is type(alpha2) is float and _float_point(h3) and _float_point(h4):
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             if type(h3) is np.ndarray:
                 h3 = h3.tolist()   # Python floats: numpy scalars are slow

@@ -15,6 +15,7 @@ predicate, a tuple of floats for several outputs, an ndarray for a matrix).
 """
 import math
 import struct
+from math import sqrt as _m_sqrt   # fast-path aliases
 
 import numpy as np
 
@@ -165,8 +166,9 @@ def omega_e_squared(mu, Re, eps, m, Ixx, Iyy, Izz):
 
     Implements wgx:eq17.  Operation count (after CSE): 17.
     """
-    if type(mu) is float and type(Re) is float and type(eps) is float and type(m) is float and type(Ixx) is float and type(Iyy) is float and type(Izz) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(mu) is type(Re) is type(eps) is type(m) is type(Ixx) is type(Iyy) is type(Izz) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             n2 = mu/(Re*Re*Re)
             L2inv = 1.0/((Re*Re)*m)
@@ -221,8 +223,9 @@ def char_coeffs(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
 
     Implements wgx:A.1, wgx:A.2, wgx:A.3, wgx:A.4, wgx:A.5.  Operation count (after CSE): 280.
     """
-    if type(mu) is float and type(Omega) is float and type(Re) is float and type(eps) is float and type(m) is float and type(Ixx) is float and type(Iyy) is float and type(Izz) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(mu) is type(Omega) is type(Re) is type(eps) is type(m) is type(Ixx) is type(Iyy) is type(Izz) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = (Izz*Izz)
             t1 = 9.0*mu
@@ -436,8 +439,9 @@ def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
 
     Implements wgx:A.1-A.5, wgx:eq17, wgx:eq38.  Operation count (after CSE): 47 (+ 221 double-double operations).
     """
-    if type(mu) is float and type(Re) is float and type(eps) is float and type(m) is float and type(Ixx) is float and type(Iyy) is float and type(Izz) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(mu) is type(Re) is type(eps) is type(m) is type(Ixx) is type(Iyy) is type(Izz) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             dd0 = _dd_from(1.0)
             dd1 = _dd_from(Re)
@@ -957,8 +961,9 @@ def linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz):
 
     Implements wgx:eq39, wgx:eq40, wgx:eq17.  Operation count (after CSE): 254.
     """
-    if type(mu) is float and type(Re) is float and type(eps) is float and type(m) is float and type(Ixx) is float and type(Iyy) is float and type(Izz) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(mu) is type(Re) is type(eps) is type(m) is type(Ixx) is type(Iyy) is type(Izz) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             L2inv = 1.0/((Re*Re)*m)
             ix = Ixx*L2inv
@@ -1107,8 +1112,9 @@ def stable_from_coeffs(m, Ixx, Iyy, Izz, A2, A0, B4, B2, B0):
 
     Implements wgx:eq39, wgx:eq40.  Operation count (after CSE): 42.
     """
-    if type(m) is float and type(Ixx) is float and type(Iyy) is float and type(Izz) is float and type(A2) is float and type(A0) is float and type(B4) is float and type(B2) is float and type(B0) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(m) is type(Ixx) is type(Iyy) is type(Izz) is type(A2) is type(A0) is type(B4) is type(B2) is type(B0) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = (m*m)
             return bool(((-4.0*A0*Izz*t0 + (A2*A2) >= 0.0)) and ((-27.0*(B0*B0)*(Ixx*Ixx)*(Iyy*Iyy)*t0 + 18.0*B0*B2*B4*Ixx*Iyy*m - 4.0*B0*(B4*B4*B4) - 4.0*(B2*B2*B2)*Ixx*Iyy*m + (B2*B2)*(B4*B4) >= 0.0)) and ((A0 > 0.0)) and ((A2 > 0.0)) and ((B0 > 0.0)) and ((B2 > 0.0)) and ((B4 > 0.0)))
@@ -1149,8 +1155,9 @@ def classical_stable(sigma_x, sigma_y):
 
     Implements wgx:eq45.  Operation count (after CSE): 24.
     """
-    if type(sigma_x) is float and type(sigma_y) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(sigma_x) is type(sigma_y) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = sigma_x*sigma_y
             t1 = (sigma_y*sigma_y)
@@ -1185,8 +1192,9 @@ def lagrange_region(sigma_x, sigma_y):
 
     Implements wgx:eq45.  Operation count (after CSE): 25.
     """
-    if type(sigma_x) is float and type(sigma_y) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(sigma_x) is type(sigma_y) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = sigma_x*sigma_y
             t1 = (sigma_y*sigma_y)
@@ -1221,8 +1229,9 @@ def debra_delp_region(sigma_x, sigma_y):
 
     Implements wgx:eq45.  Operation count (after CSE): 25.
     """
-    if type(sigma_x) is float and type(sigma_y) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(sigma_x) is type(sigma_y) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = sigma_x*sigma_y
             t1 = (sigma_y*sigma_y)
@@ -1269,8 +1278,9 @@ def system_matrix(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
 
     Implements wgx:eq22, wgx:eq35.  Operation count (after CSE): 72.
     """
-    if type(mu) is float and type(Omega) is float and type(Re) is float and type(eps) is float and type(m) is float and type(Ixx) is float and type(Iyy) is float and type(Izz) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(mu) is type(Omega) is type(Re) is type(eps) is type(m) is type(Ixx) is type(Iyy) is type(Izz) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = 1.0/(Iyy)
             t1 = -Izz
@@ -1364,8 +1374,9 @@ def linearisation_matrix(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
 
     Implements wgx:eq16.  Operation count (after CSE): 83.
     """
-    if type(mu) is float and type(Omega) is float and type(Re) is float and type(eps) is float and type(m) is float and type(Ixx) is float and type(Iyy) is float and type(Izz) is float:
-        # the plain-float fast path, inline (a scalar call costs little more than its operations)
+    if type(mu) is type(Omega) is type(Re) is type(eps) is type(m) is type(Ixx) is type(Iyy) is type(Izz) is float:
+        # the plain-float fast path, inline (a scalar call costs little more than its operations;
+        # one chained type test: type(a) is type(b) is ... is float)
         try:
             t0 = 1.0/(Iyy)
             t1 = 1.0/(Ixx)
