@@ -156,7 +156,7 @@ def time_c_driver(driver_source: str, module: str, runs: int = 3) -> float:
                    for _ in range(runs))
 
 
-def plain_float_op_seconds(n_ops: int = 2000, repeat: int = 5) -> float:
+def plain_float_op_seconds(n_ops: int = 2000, repeat: int = 20) -> float:
     """Seconds per plain Python float operation (a straight-line function of n_ops alternating
     multiplications and additions, the shape of the generated scalar paths)."""
     lines = ["def f(x, y):", "    z = x"]
@@ -195,8 +195,11 @@ def scalar_call_table(module: str, repeat: int = 5, seed: int = 0):
         ops = int(m.group(1)) + 20 * int(m.group(2) or 0)
         t = _call_seconds(fn, vals, repeat)
         t0 = _call_seconds(_empty_function(len(vals)), vals, repeat)
-        rows.append((name, t, ops, ops * per_op, t / (ops * per_op), t0))
-    return rows, per_op
+        rows.append((name, t, ops, t0))
+    # the reference measured again after the kernels, the smaller (faster) one kept: a moment of
+    # machine noise then cannot make the ratios look better than they are
+    per_op = min(per_op, plain_float_op_seconds())
+    return [(name, t, ops, ops * per_op, t / (ops * per_op), t0) for name, t, ops, t0 in rows], per_op
 
 
 def _call_seconds(fn, vals, repeat, target=2e-3):
