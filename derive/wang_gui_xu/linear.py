@@ -38,13 +38,13 @@ def multipliers():
 @functools.lru_cache(maxsize=None)
 def hessian_at_equilibrium():
     """Hess F(z_e), Eq. (29), Omega free."""
-    return hessian_F().subs(multipliers()).subs(equilibrium_point()).applyfunc(sp.simplify)
+    return hessian_F().xreplace(multipliers()).xreplace(equilibrium_point()).applyfunc(sp.simplify)
 
 
 @functools.lru_cache(maxsize=None)
 def poisson_tensor_at_equilibrium():
     """B(z_e), Eq. (32)."""
-    return poisson_tensor().subs(equilibrium_point())
+    return poisson_tensor().xreplace(equilibrium_point())
 
 
 @functools.lru_cache(maxsize=None)
@@ -62,7 +62,7 @@ def direct_linearisation():
     equilibrium and the two differ (checked in tests).
     """
     from .model import equations_of_motion
-    return equations_of_motion().jacobian(list(z)).subs(equilibrium_point())
+    return equations_of_motion().jacobian(list(z)).xreplace(equilibrium_point())
 
 
 def block_decomposition(D):
