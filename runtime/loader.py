@@ -5,11 +5,13 @@ Locations (override with keyword arguments, or the environment variables
 ``WGX_BUILD_DIR`` still work, with a DeprecationWarning):
   generated/python/<name>.py          numpy-only module, imported by file path
   generated/c/<name>.c, <name>.h      C99 source, compiled on demand into
-  build/c/<name>-<key>.so             key = sha256 over the .c and .h contents and the
+  build/c/<name>-<key>.o              key = sha256 over the .c and .h contents and the
                                       compile command, so rebuilds happen only when the
-                                      sources (or flags/compiler) change.
+                                      sources (or flags/compiler) change; linked into
+  build/c/<name>-<key'>.so            the shared object (and, statically, into the
+                                      benchmarks' C drivers).
 
-<name> is the paper key (``wang_gui_xu``, ``barkin_elipe``).  ``load_python`` returns the
+<name> is the paper key (``wang_gui_xu``, ``barkin_elipe``, ``de_moraes``).  ``load_python`` returns the
 module, ``load_c_library`` the raw ``ctypes.CDLL``; typed C front ends live with their paper
 (``runtime.wang_gui_xu.ckernels``).
 """
@@ -140,17 +142,33 @@ def load_c_library(name: str, *, generated_dir=None, build_dir=None, verbose: bo
     return ctypes.CDLL(str(build_c(name, generated_dir=generated_dir, build_dir=build_dir, verbose=verbose)))
 
 
-def build_c(name: str, *, generated_dir=None, build_dir=None, verbose: bool = False) -> Path:
-    """Compile ``generated/c/<name>.c`` (if not cached) into a shared object; returns its path.
+def _compile_atomically(cmd_tail, target: Path, cc: str, flags, what: str, verbose: bool):
+    """Run ``cc *flags -o <tmp> *cmd_tail`` and rename the result to ``target`` (a temporary
+    file in the same directory, atomically renamed: concurrent builds are safe)."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=target.suffix, dir=target.parent)
+    os.close(fd)
+    cmd = [cc, *flags, "-o", tmp, *cmd_tail]
+    if verbose:
+        print(" ".join(cmd), file=sys.stderr)
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError(
+                f"{what} failed (exit {proc.returncode}):\n$ {' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
+        os.chmod(tmp, 0o755)          # mkstemp creates 0600
+        os.replace(tmp, target)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
 
-    Compiler: $CC or ``cc``; flags ``-O3 -std=c99 -fPIC -shared -ffp-contract=off ... -lm``
-    (CFLAGS), plus ``-march=native -fno-tree-slp-vectorize`` when the compiler accepts them (NATIVE_FLAG_SETS).
-    The shared object goes to ``build/c/<name>-<sha256[:16]>.so`` where the hash covers the
-    .c and .h contents and the compile command; it is written to a temporary file in the
-    same directory and atomically renamed, so concurrent builds are safe.  Raises
-    FileNotFoundError if the sources are missing, RuntimeError if no compiler is found or
-    compilation fails (with the compiler's output).
-    """
+
+def build_c_object(name: str, *, generated_dir=None, build_dir=None, verbose: bool = False) -> Path:
+    """Compile ``generated/c/<name>.c`` (if not cached) into a position-independent object file
+    ``build/c/<name>-<sha256[:16]>.o`` (the flags of ``build_c`` without ``-shared``; the hash
+    covers the .c and .h contents and the compile command).  ``build_c`` links the shared
+    object from it, and the benchmarks' C drivers link it statically, so the (for de Moraes,
+    ~9 s) compilation happens once for both."""
     cdir = _generated_dir(generated_dir) / "c"
     src, hdr = cdir / f"{name}.c", cdir / f"{name}.h"
     for p in (src, hdr):
@@ -158,30 +176,32 @@ def build_c(name: str, *, generated_dir=None, build_dir=None, verbose: bool = Fa
             raise FileNotFoundError(
                 f"generated C kernel {p} not found; run `make derive` to generate it")
     cc = find_c_compiler()
-    flags = CFLAGS + native_flags(cc)
+    flags = tuple(f for f in CFLAGS if f != "-shared") + tuple(native_flags(cc))
     h = hashlib.sha256()
-    for part in (src.read_bytes(), hdr.read_bytes(),
-                 "\0".join((cc,) + flags + LDLIBS).encode()):
+    for part in (src.read_bytes(), hdr.read_bytes(), "\0".join((cc,) + flags).encode()):
         h.update(hashlib.sha256(part).digest())
-    key = h.hexdigest()[:16]
-    bdir = _build_dir(build_dir)
-    so = bdir / f"{name}-{key}.so"
+    obj = _build_dir(build_dir) / f"{name}-{h.hexdigest()[:16]}.o"
+    if not obj.is_file():
+        _compile_atomically(["-c", "-I", str(cdir), str(src)], obj, cc, flags, f"compiling {src}", verbose)
+    return obj
+
+
+def build_c(name: str, *, generated_dir=None, build_dir=None, verbose: bool = False) -> Path:
+    """Compile ``generated/c/<name>.c`` (if not cached) into a shared object; returns its path.
+
+    Compiler: $CC or ``cc``; flags ``-O3 -std=c99 -fPIC -shared -ffp-contract=off ... -lm``
+    (CFLAGS), plus ``-march=native -fno-tree-slp-vectorize`` when the compiler accepts them
+    (NATIVE_FLAG_SETS).  The source is compiled once into the object of ``build_c_object``
+    and linked into ``build/c/<name>-<key>.so`` (key: that object's name and the link command).
+    Both are written to temporary files in the same directory and atomically renamed, so
+    concurrent builds are safe.  Raises FileNotFoundError if the sources are missing,
+    RuntimeError if no compiler is found or compilation fails (with the compiler's output).
+    """
+    obj = build_c_object(name, generated_dir=generated_dir, build_dir=build_dir, verbose=verbose)
+    cc = find_c_compiler()
+    link = ("-shared",)
+    h = hashlib.sha256("\0".join((obj.name, cc) + link + LDLIBS).encode())
+    so = obj.parent / f"{name}-{h.hexdigest()[:16]}.so"
     if not so.is_file():
-        bdir.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{name}-{key}.", suffix=".so", dir=bdir)
-        os.close(fd)
-        cmd = [cc, *flags, "-I", str(cdir), "-o", tmp, str(src), *LDLIBS]
-        if verbose:
-            print(" ".join(cmd), file=sys.stderr)
-        try:
-            proc = subprocess.run(cmd, capture_output=True, text=True)
-            if proc.returncode != 0:
-                raise RuntimeError(
-                    f"compiling {src} failed (exit {proc.returncode}):\n$ {' '.join(cmd)}\n"
-                    f"{proc.stdout}{proc.stderr}")
-            os.chmod(tmp, 0o755)          # mkstemp creates 0600
-            os.replace(tmp, so)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        _compile_atomically([str(obj), *LDLIBS], so, cc, link, f"linking {obj}", verbose)
     return so

@@ -140,17 +140,19 @@ def time_derive(noop_runs=2):
 
 def time_c_driver(driver_source: str, module: str, runs: int = 3) -> float:
     """Compile ``driver_source`` (a C main that prints seconds per call as its first token)
-    with generated/c/<module>.c and the loader's flags (no -shared/-fPIC), run it ``runs``
-    times, return the best."""
-    from .loader import CFLAGS, native_flags
+    with the loader's flags, link it with the cached object of generated/c/<module>.c
+    (``loader.build_c_object``, position-independent code), run it ``runs`` times, return the
+    best."""
+    from .loader import CFLAGS, build_c_object, native_flags
     cc = find_c_compiler()
     gen = REPO_ROOT / "generated" / "c"
+    obj = build_c_object(module)           # the loader's cached object: compiled once, shared with build_c
     with tempfile.TemporaryDirectory() as d:
         drv = Path(d) / "driver.c"
         drv.write_text(driver_source)
         exe = Path(d) / "driver"
-        flags = [f for f in CFLAGS if f not in ("-shared", "-fPIC")] + list(native_flags(cc))
-        subprocess.run([cc, *flags, "-I", str(gen), "-o", str(exe), str(drv), str(gen / f"{module}.c"), "-lm"],
+        flags = [f for f in CFLAGS if f != "-shared"] + list(native_flags(cc))
+        subprocess.run([cc, *flags, "-I", str(gen), "-o", str(exe), str(drv), str(obj), "-lm"],
                        check=True, capture_output=True, text=True)
         return min(float(subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()[0])
                    for _ in range(runs))

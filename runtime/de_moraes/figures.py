@@ -76,24 +76,29 @@ def series_errors(orders=(1, 2, 3), es=ES):
         return (1 / (1 - ecc * mp.cos(E))) ** 3 * ((2 * C - A - B) / 2 * (3 * d[2] ** 2 - 1) / 2
                                                    + (A - B) / 4 * 3 * (d[0] ** 2 - d[1] ** 2))
 
-    def series(k, ecc):
+    def powers_of_e(k):
+        """{p: coefficient of e^p} of the series of order k at CONFIG (each term evaluated once;
+        the series at any e is then a polynomial in e)."""
         ang = [P["l"], P["g"], P["h"], P["l1"], P["l2"], P["l3"]]
         trig = [mp.cos(P["i"]), mp.sin(P["i"]), mp.cos(P["I"]), mp.sin(P["I"]), mp.cos(P["J"]), mp.sin(P["J"])]
-        out = []
-        for terms in potential.f1_real_terms(k):
-            tot = mp.mpf(0)
+        A, B, C = P["A"], P["B"], P["C"]
+        weights = ((2 * C - A - B) / 2, (A - B) / 4)          # F1 = w1 h1 + w2 h2
+        coeff = {}
+        for w, terms in zip(weights, potential.f1_real_terms(k)):
             for (pw, kk), (ca, cb) in terms.items():
                 arg = sum(n * x for n, x in zip(kk, ang))
                 poly = lambda c: sum(mp.mpf(v.x.numerator) / v.x.denominator  # noqa: E731
                                      * mp.fprod(t ** n for t, n in zip(trig, mono)) for mono, v in c.items())
-                tot += mp.mpf(ecc) ** pw * (poly(ca) * mp.cos(arg) + poly(cb) * mp.sin(arg))
-            out.append(tot)
-        A, B, C = P["A"], P["B"], P["C"]
-        return (2 * C - A - B) / 2 * out[0] + (A - B) / 4 * out[1]
+                coeff[pw] = coeff.get(pw, mp.mpf(0)) + w * (poly(ca) * mp.cos(arg) + poly(cb) * mp.sin(arg))
+        return coeff
 
     with mp.workdps(40):
         ex = [exact(mp.mpf(x)) for x in es]
-        return {k: [float(abs(x - series(k, mp.mpf(ecc)))) for x, ecc in zip(ex, es)] for k in orders}
+        out = {}
+        for k in orders:
+            coeff = powers_of_e(k)
+            out[k] = [float(abs(x - sum(c * mp.mpf(ecc) ** pw for pw, c in coeff.items()))) for x, ecc in zip(ex, es)]
+        return out
 
 
 def plot_series_error(out_dir):
