@@ -64,26 +64,22 @@ def positive_float(text) -> float:
     return x
 
 
-def positive_int(text) -> int:
-    """An integer >= 1."""
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {n}")
-    return n
-
-
 def int_at_least(lo):
     """An integer >= lo (argparse type factory)."""
     def parse(text):
-        n = positive_int(text) if lo >= 1 else int(text)
+        try:
+            n = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
         if n < lo:
             raise argparse.ArgumentTypeError(f"must be >= {lo}, got {n}")
         return n
     parse.__name__ = f"int_at_least_{lo}"
     return parse
+
+
+#: An integer >= 1.
+positive_int = int_at_least(1)
 
 
 def existing_file(text) -> Path:

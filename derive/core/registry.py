@@ -137,6 +137,15 @@ def symbolically_equal(entry, other, *, numeric_first=True):
     return all(zero(x - y) for x, y in zip(d, o))
 
 
+#: Two 40-digit values farther apart than this (relative to max(|a|, |b|, 1)) are different:
+#: rounding at 40 digits cannot produce it.  Used by the numeric disproof and the witnesses.
+DIFFER_RTOL = 1e-20
+
+
+def _numbers_differ(a, b):
+    return abs(a - b) > DIFFER_RTOL * max(abs(a), abs(b), 1)
+
+
 def _differ_numerically(entry, d, o, n=2):
     """True if at one of n sample points some component differs by more than 1e-20 relative
     (40-digit evaluation: rounding cannot produce that): a proof that the two are not equal.
@@ -145,8 +154,7 @@ def _differ_numerically(entry, d, o, n=2):
     for p in sample_points(entry, n, syms):
         try:
             vd, vo = _evaluate(d, p, "expr"), _evaluate(o, p, "expr")
-            if any(a.is_number and b.is_number and abs(a - b) > 1e-20 * max(abs(a), abs(b), 1)
-                   for a, b in zip(vd, vo)):
+            if any(a.is_number and b.is_number and _numbers_differ(a, b) for a, b in zip(vd, vo)):
                 return True
         except (TypeError, ValueError, ZeroDivisionError):
             continue
@@ -225,7 +233,7 @@ def find_witness(entry, n=50):
             continue
         vd, vo = _evaluate(d, p, entry.kind), _evaluate(o, p, entry.kind)
         for k, (a, b) in enumerate(zip(vd, vo)):
-            differs = (a != b) if entry.kind == "relations" else abs(a - b) > 1e-20 * max(abs(a), abs(b), 1)
+            differs = (a != b) if entry.kind == "relations" else _numbers_differ(a, b)
             if differs:
                 fmt = (lambda v: str(v)) if entry.kind == "relations" else (lambda v: sp.sstr(sp.N(v, 12)))
                 return {"point": {str(s): str(p[s]) for s in syms}, "component": k,

@@ -96,7 +96,7 @@ def _name(kind, n, k):
 
 
 def run_solutions(args, progress):
-    from .stationary import series_order, stationary_solutions
+    from .stationary import series_order, stationary_solutions, validate_coefficients
     N = series_order()
     if args.order > N:
         raise UsageError("--order", f"must be <= {N} (SERIES_ORDER of the generated module; "
@@ -111,15 +111,17 @@ def run_solutions(args, progress):
         progress(f"Poinsot integrals of the point masses in {args.point_masses}")
         C, S, low = _read_point_masses(args.point_masses)
         source = {"point_masses": str(args.point_masses)}
+    try:
+        validate_coefficients(C, S)
+    except ValueError as exc:
+        raise UsageError("--coefficients" if args.coefficients is not None else "--point-masses", str(exc)) from None
     progress(f"roots of h0 = E3 and the series (16) to order {args.order}")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
             sols = stationary_solutions(args.eps, args.beta, C, S, order=args.order)
-        except ValueError as exc:
-            opt = "--eps" if "eps" in str(exc).split(":")[0] else (
-                "--coefficients" if args.coefficients is not None else "--point-masses")
-            raise UsageError(opt, str(exc)) from None
+        except ValueError as exc:     # inputs validated above: what is left is eps (too large)
+            raise UsageError("--eps", str(exc)) from None
     notes = [str(w.message) for w in caught]
     for note in notes:
         progress(f"note: {note}")
