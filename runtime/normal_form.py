@@ -212,8 +212,16 @@ def _eigenvalues(P: np.ndarray) -> Tuple[complex, ...]:
 
 
 def _null_vector(M: np.ndarray) -> np.ndarray:
+    """Unit null vector of M with a canonical phase: its largest-modulus component (the first
+    of those within 1e-6 of the largest) is real and positive.  The SVD alone fixes v only up
+    to e^{i t}, and which t it returns depends on the LAPACK/BLAS kernels of the machine; with
+    the phase fixed, D (and everything built from it) is the same on every machine up to
+    rounding."""
     _, _, vh = np.linalg.svd(M)
-    return vh[-1].conj()
+    v = vh[-1].conj()
+    mags = np.abs(v)
+    k = int(np.flatnonzero(mags >= (1.0 - 1e-6) * mags.max())[0])
+    return v * (abs(v[k]) / v[k])
 
 
 def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:

@@ -10,6 +10,18 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 
+def pytest_report_header(config):
+    """Every run says which numerical environment it ran in (tests/numerical_environments.py)."""
+    from tests.numerical_environments import describe
+    return describe()
+
+
+def pytest_terminal_summary(terminalreporter):
+    """The same line at the end, where `pytest -q` (make test) shows it."""
+    from tests.numerical_environments import describe
+    terminalreporter.write_line(describe())
+
+
 @pytest.fixture(scope="session")
 def wgx_py():
     from runtime.loader import load_python

@@ -169,9 +169,24 @@ def test_point_json_equals_the_kernels_and_the_eigenvalues_of_D(wgx_py):
         ref_out = sorted(float(mpmath.re(r)) for r in mpmath.polyroots([5e3 * 6e3, B4, B2, B0], maxsteps=200, extraprec=200))
     got_in = sorted(complex(*r).real for r in d["roots_s2"]["in_plane"])
     got_out = sorted(complex(*r).real for r in d["roots_s2"]["out_of_plane"])
+    # bound: error model, first-order root perturbation.  The CLI takes the roots of the
+    # polynomials in x = s^2 / Omega^2 (coefficients O(1)) with np.roots (companion-matrix
+    # eigenvalues: backward stable, a normwise coefficient perturbation <= 8 d u max|a|) from
+    # coefficients with relative error <= 6e-15 (the bound of tests/wang_gui_xu/test_accuracy.py).
+    # A root r of p moves by <= (8 d u max|a| sum|r|^j + 6e-15 sum|a_j||r|^j) / |p'(r)|.
+    # Measured 0.002..0.015 of this bound (both environments, see tests/README.md); a root
+    # perturbed by 1e-10 relative exceeds it 540..2100 times.
     n2 = d["Omega_e"] ** 2
-    err = np.max(np.abs(np.array(got_in + got_out) - np.array(ref_in + ref_out))) / n2
-    assert err <= 3e-15                    # measured 1.6e-15 n^2 (roots up to 2.5 n^2: a few ulp)
+    u = 2.0 ** -53
+    for lead, co, ref, got in ((9e3, [A2, A0], ref_in, got_in), (5e3 * 6e3, [B4, B2, B0], ref_out, got_out)):
+        deg = len(co)
+        a = [float(lead) * float(n2) ** deg] + [float(c) * float(n2) ** (deg - 1 - j) for j, c in enumerate(co)]
+        for r_ref, r_got in zip(ref, got):
+            x = abs(r_ref / n2)
+            dp = abs(sum((deg - j) * a[j] * (r_ref / n2) ** (deg - j - 1) for j in range(deg)))
+            bound = (8 * deg * u * max(map(abs, a)) * sum(x ** k for k in range(deg + 1))
+                     + 6e-15 * sum(abs(a[j]) * x ** (deg - j) for j in range(deg + 1))) / dp
+            assert abs(r_got - r_ref) / n2 <= bound, (r_got, r_ref, bound)
     assert all(complex(*r).imag == 0 for r in d["roots_s2"]["in_plane"] + d["roots_s2"]["out_of_plane"])
 
 

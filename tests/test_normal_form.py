@@ -22,6 +22,7 @@ import random
 import time
 from functools import lru_cache
 
+import mpmath
 import numpy as np
 import pytest
 import sympy as sp
@@ -440,12 +441,38 @@ def _action_polys(taylor, N):
     return b, out
 
 
+def _l4_exact_H_mp(mu, X, PX, Y, PY):
+    """l4_exact_H in mpmath at the working precision (floats in, mpf out)."""
+    mu, X, PX, Y, PY = (mpmath.mpf(float(v)) for v in (mu, X, PX, Y, PY))
+    s3 = mpmath.sqrt(3)
+    x, y = mpmath.mpf(1) / 2 - mu + X, s3 / 2 + Y
+    px, py = -s3 / 2 + PX, mpmath.mpf(1) / 2 - mu + PY
+    r1, r2 = mpmath.hypot(x + mu, y), mpmath.hypot(x - 1 + mu, y)
+    return (px * px + py * py) / 2 + y * px - x * py - (1 - mu) / r1 - mu / r2
+
+
 def test_action_drift_orders_along_exact_l4_flow():
     """Normalised to degree N, the actions drift along the exact flow by O(eps^(N+1)) (dI/dt =
-    {I, remainder of degree N+1}, plus the O(eps^(N+1)) truncation of I itself): observed orders
-    for N = 2..6 must be 3..7 within 0.2.  mu = 0.01 (non-resonant to order 6), T = 50 (2.1 slow
-    periods 2 pi/omega2, 7.7 fast ones), amplitudes 5e-4..4e-3 in the normal coordinates (the slow mode's
-    nonlinearity scale is ~ omega2^2 ~ mu: larger amplitudes leave the asymptotic regime)."""
+    {I, remainder of degree N+1}, plus the O(eps^(N+1)) truncation of I itself): the observed
+    order for N = 2..6 must be N + 1.  mu = 0.01 (non-resonant to order 6), T = 50 (2.1 slow
+    periods 2 pi/omega2, 7.7 fast ones), amplitudes 5e-4..4e-3 in the normal coordinates (the slow
+    mode's nonlinearity scale is ~ omega2^2 ~ mu: larger amplitudes leave the asymptotic regime).
+
+    Machine independence: the starting direction is D (the linear step) applied to a fixed
+    vector; D's eigenvector phases are fixed by ``normal_form._null_vector`` (before that they
+    came from the SVD and depended on the OpenBLAS kernel, which changed the observed order for
+    N = 3 from 4.00 to 4.34).
+
+    Fitting window: a drift counts only if it is above 100 x the integration floor, the drift of
+    the exactly conserved H along the same numerical trajectory scaled to the actions
+    (|dH| / |H - H(L4)| x max I) and above 1e3 u max I (rounding of the action polynomials); the
+    order is fitted over the amplitudes that pass (at least 3).  Floors measured: 1.8e-18 ..
+    1.7e-17 (the integrator's); 19 of 20 drifts pass (N = 6 at eps = 5e-4, 2.3e-17, is dropped).
+
+    Bound: |order - (N + 1)| < 0.5, the midpoint between the right order and that of a
+    normaliser that is wrong at degree N (drift O(eps^N)); measured |order - (N + 1)| <= 0.09 in
+    both numerical environments tried (default AVX2/FMA3 + OpenBLAS Haswell kernels, and
+    NPY_DISABLE_CPU_FEATURES="AVX2 FMA3" + OPENBLAS_CORETYPE=Sandybridge)."""
     from scipy.integrate import solve_ivp
 
     mu, T = 0.01, 50.0
@@ -454,6 +481,8 @@ def test_action_drift_orders_along_exact_l4_flow():
     for N in range(2, 7):
         b, polys[N] = _action_polys(tay, N)
     direction = b.linear.D @ np.array([0.8, 0.2, 0.5, -0.6])
+    with mpmath.workdps(30):
+        H_eq = _l4_exact_H_mp(mu, 0.0, 0.0, 0.0, 0.0)
 
     def rhs(t, s):
         X, Y, PX, PY = s
@@ -464,8 +493,10 @@ def test_action_drift_orders_along_exact_l4_flow():
         Uy = -(1 - mu) * y / r1**3 - mu * y / r2**3
         return [px + y, py - x, py + Ux, -px + Uy]
 
+    u = 2.0 ** -53
     eps = np.array([5e-4, 1e-3, 2e-3, 4e-3])
     drift = {N: [] for N in polys}
+    floor = []
     ts = np.linspace(0.0, T, 801)
     for ep in eps:
         z0 = ep * direction                              # (X, PX, Y, PY)
@@ -473,13 +504,22 @@ def test_action_drift_orders_along_exact_l4_flow():
                         rtol=1e-13, atol=1e-17, dense_output=True)
         S = sol.sol(ts)
         Z = np.array([S[0], S[2], S[1], S[3]])
+        # H - H(L4) at 30 digits (in double it cancels to ~u |H| / eps^2) at every 16th sample
+        with mpmath.workdps(30):
+            dH = [_l4_exact_H_mp(mu, *Z[:, j]) - H_eq for j in range(0, Z.shape[1], 16)]
+            rel_dH = float(max(abs(h - dH[0]) for h in dH) / abs(dH[0]))
+        I_scale = max(np.abs(_poly_eval(P, Z)).max() for P in polys[2])
+        floor.append(max(rel_dH * I_scale, 1e3 * u * I_scale))
         for N, (P1, P2) in polys.items():
             I1, I2 = _poly_eval(P1, Z), _poly_eval(P2, Z)
             drift[N].append(max(np.abs(I1 - I1[0]).max(), np.abs(I2 - I2[0]).max()))
     for N in polys:
-        order = np.polyfit(np.log(eps), np.log(drift[N]), 1)[0]
-        print(f"normalisation order {N}: action drift order {order:.2f} (expected {N + 1})")
-        assert abs(order - (N + 1)) < 0.2, (N, order, drift[N])
+        keep = [j for j in range(len(eps)) if drift[N][j] > 100 * floor[j]]
+        assert len(keep) >= 3, (N, drift[N], floor)
+        order = np.polyfit(np.log(eps[keep]), np.log(np.array(drift[N])[keep]), 1)[0]
+        print(f"normalisation order {N}: action drift order {order:.2f} (expected {N + 1}) over "
+              f"{len(keep)} amplitudes; drifts {[f'{d:.2g}' for d in drift[N]]}, floors {[f'{f:.2g}' for f in floor]}")
+        assert abs(order - (N + 1)) < 0.5, (N, order, drift[N])   # bound: decision midpoint (docstring)
 
 
 # --------------------------------------------------------------------------- (d)
@@ -588,13 +628,17 @@ def test_invariance_under_linear_symplectic_change():
     rng = np.random.default_rng(7)
     K = rng.normal(scale=0.3, size=(4, 4))
     S = expm(nfm.J @ (K + K.T))
-    assert np.abs(S.T @ nfm.J @ S - nfm.J).max() < 1e-15   # measured 2.2e-16
+    # bound: measured 2.2e-16 (AVX-512 machine), 4.4e-16 (AVX2), 2.2e-16 (no AVX2/FMA) x 4
+    assert np.abs(S.T @ nfm.J @ S - nfm.J).max() < 1.8e-15
     H = _random_dense_taylor(6)
     HS = ls.linear_substitute(H, S.tolist())
     n0, n1 = normal_form(H, 6), normal_form(HS, 6)
     assert n0.keys() == n1.keys()
     scale = max(abs(v) for v in n0.values())
-    assert max(abs(n0[k] - n1[k]) for k in n0) < 2e-15 * scale   # measured 4.3e-16
+    # bound: measured 4.3e-16 (AVX-512 machine), 1.1e-15 (AVX2), 4.2e-15 (no AVX2/FMA,
+    # Sandybridge BLAS) x 4: thousands of operations per coefficient, no error model that is
+    # sharp; a non-symplectic S (S[0, 0] * (1 + 1e-10)) moves the coefficients by ~1e-10
+    assert max(abs(n0[k] - n1[k]) for k in n0) < 1.7e-14 * scale
 
 
 def test_timings_orders_4_6_8():

@@ -187,8 +187,18 @@ def test_no_root_raises_or_nan():
     # sqrt(2e-6 |k_crit| / f''(X_MIN)) / X_MIN = 4.5e-4 relative above it (f'' = 6; measured 4.5e-4)
     K_ok = 0.999999 * K_CRIT * Rk**2 / 1.5
     Re = solve_Re(MU, OMEGA, K_ok, 1.0, 1.0, 1.0, 1.0)
-    assert Re == pytest.approx(X_MIN * Rk, rel=1e-3)
-    assert _eq17_relative_residual(Re, MU, OMEGA, K_ok) < 5e-16    # measured 1.3e-16
+    assert Re == pytest.approx(X_MIN * Rk, rel=1e-3)      # bound: closed form 4.5e-4 above (x 2.2)
+    # bound: error model.  The relative residual of (17) is |g(x)| / x^5 (g = x^5 - x^2 - k,
+    # x = Re/R_k).  solve_Re stops at |g| <= 4u (x^5 + x^2 + |k|) (its rounding-level test);
+    # k = 1.5 K / R_k^2 carries <= 8u |k| (cbrt, divisions, product); R_k's <= 3u relative error
+    # moves x by 3u x, i.e. g by 3u x |g'(x)|; factor 2 for the rounding of g itself.  Here
+    # (x = 0.737, near the double root) that is 7.3e-15; measured 1.3e-16 (AVX-512 machine),
+    # 6.9e-16 (AVX2); Re * (1 + 1e-10) gives 5.8e-13.
+    u = 2.0 ** -53
+    x = Re / Rk
+    k = 1.5 * K_ok / Rk ** 2
+    model = 2 * (4 * u * (x**5 + x**2 + abs(k)) + 8 * u * abs(k) + 3 * u * x * abs(5 * x**4 - 2 * x)) / x**5
+    assert _eq17_relative_residual(Re, MU, OMEGA, K_ok) < model
 
 
 @pytest.mark.parametrize("kw, pattern", [
