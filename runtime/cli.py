@@ -22,6 +22,8 @@ import argparse
 import importlib
 import json
 import math
+import os
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -160,6 +162,44 @@ def output_dir(option: str, path) -> Path:
     except OSError as exc:
         raise UsageError(option, f"cannot create the output directory {path}: {exc.strerror}") from None
     return p
+
+
+def available_memory_bytes() -> int:
+    """MemAvailable of /proc/meminfo (what can be allocated without swapping), else the
+    physical memory (os.sysconf), else 0 (unknown: no limit is applied)."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):
+        return 0
+
+
+def check_grid_fits(option: str, n: int, points: int, bytes_per_point: float, disk_bytes_per_point: float,
+                    out: Path, *, available=None, free_disk=None):
+    """UsageError naming ``option`` (e.g. --n) when a grid of ``points`` points would need more
+    memory than is available or more disk than ``out`` has, *before* anything is allocated.
+    ``bytes_per_point``, ``disk_bytes_per_point``: the caller's measured upper bounds."""
+    gib = 2.0 ** 30
+    avail = available_memory_bytes() if available is None else available
+    need = points * bytes_per_point
+    if avail and need > avail:
+        n_max = int(n * math.sqrt(avail / need))
+        raise UsageError(option, f"a grid of {points} points needs about {need / gib:.3g} GiB of memory "
+                                 f"({bytes_per_point:g} bytes per point); {avail / gib:.3g} GiB are available, "
+                                 f"enough for {option} {n_max} at most")
+    free = shutil.disk_usage(out).free if free_disk is None else free_disk
+    disk = points * disk_bytes_per_point
+    if disk > free:
+        n_max = int(n * math.sqrt(free / disk))
+        raise UsageError(option, f"a grid of {points} points writes about {disk / gib:.3g} GiB "
+                                 f"({disk_bytes_per_point:g} bytes per point) and {out} has {free / gib:.3g} GiB "
+                                 f"free, enough for {option} {n_max} at most")
 
 
 class Progress:

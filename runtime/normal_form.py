@@ -113,6 +113,16 @@ def _plain(v) -> str:
         return repr(v)
 
 
+def _num(v) -> str:
+    """A computed number in a human-readable reason: 12 significant digits, the digits that are
+    the same on every machine (the last ones depend on the processor's BLAS and libm paths;
+    the full values are fields of the results)."""
+    if isinstance(v, complex) or np.iscomplexobj(v):
+        z = complex(v)
+        return f"({z.real + 0.0:.12g}{z.imag + 0.0:+.12g}j)"      # + 0.0: no "-0"
+    return f"{float(v):.12g}"
+
+
 def _key_text(key) -> str:
     try:
         return str(tuple(int(a) for a in key))
@@ -235,16 +245,16 @@ def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:
     worst = max(lams, key=lambda l: abs(l.real))
     if abs(worst.real) > tol * scale:
         return LinearNormalForm(
-            "unstable", f"linearly unstable: eigenvalue {_plain(worst)} of J*Hessian has a "
-            f"non-zero real part ({_plain(worst.real)})", lams)
+            "unstable", f"linearly unstable: eigenvalue {_num(worst)} of J*Hessian has a "
+            f"non-zero real part ({_num(worst.real)})", lams)
     om = sorted([abs(l.imag) for l in lams[0::2]], reverse=True)
     w1, w2 = om
     if w2 <= tol * w1:
-        return LinearNormalForm("degenerate", f"zero frequency: omega2 = {_plain(w2)}", lams,
+        return LinearNormalForm("degenerate", f"zero frequency: omega2 = {_num(w2)}", lams,
                                 omega=(w1, w2))
     if w1 - w2 <= tol * w1:
-        return LinearNormalForm("degenerate", f"double frequency: omega1 = {_plain(w1)}, "
-                                f"omega2 = {_plain(w2)}", lams, omega=(w1, w2))
+        return LinearNormalForm("degenerate", f"double frequency: omega1 = {_num(w1)}, "
+                                f"omega2 = {_num(w2)}", lams, omega=(w1, w2))
     A = J @ P
     cols, signs = [], []
     for w in (w1, w2):
@@ -252,8 +262,8 @@ def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:
         a, b = v.real.copy(), v.imag.copy()
         c = float(a @ J @ b)
         if not abs(c) > tol:                 # |v| = 1; c = 0 only at a collision of modes
-            return LinearNormalForm("degenerate", f"eigenvector of i*{_plain(w)} has "
-                                    f"a^T J b = {_plain(c)} (modes not separable)", lams,
+            return LinearNormalForm("degenerate", f"eigenvector of i*{_num(w)} has "
+                                    f"a^T J b = {_num(c)} (modes not separable)", lams,
                                     omega=(w1, w2))
         if c > 0:
             u, ww, s = a / math.sqrt(c), b / math.sqrt(c), 1
@@ -463,12 +473,12 @@ def kovalev_savchenko(taylor, order: int = 4, tol: float = _DEFAULT_TOL) -> Kova
                                 "4", normal_form6=_nf6(tay, lin, tol), **common)
     scale = _d0_scale(bnf, beta, alpha)
     if abs(D0) <= tol * scale:
-        return KovalevSavchenko(None, f"condition 3 fails: D0 = {_plain(D0)} is zero within "
-                                f"tolerance ({tol:g} x {_plain(scale)})",
+        return KovalevSavchenko(None, f"condition 3 fails: D0 = {_num(D0)} is zero within "
+                                f"tolerance ({tol:g} x {_num(scale)})",
                                 normal_form6=_nf6(tay, lin, tol), **common)
     return KovalevSavchenko(True, "Kovalev-Savchenko conditions hold: simple imaginary "
                             "eigenvalues, no resonance of order <= 4, "
-                            f"D0 = {_plain(D0)} != 0", **common)
+                            f"D0 = {_num(D0)} != 0", **common)
 
 
 def _nf6(tay, lin, tol):

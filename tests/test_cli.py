@@ -142,6 +142,45 @@ def test_map_writes_progress_to_stderr(cli_map):
     assert "[" not in stdout.split("\n")[0]
 
 
+def test_map_too_large_for_memory_is_refused_before_allocating(tmp_path):
+    """--n 100000 (1e10 points, ~2.3 TiB) exits 2 naming --n and the largest --n that fits,
+    at once (nothing allocated: the check runs before the grid exists)."""
+    import time
+    t0 = time.perf_counter()
+    status, out, err = run(["wang-gui-xu", "map", "--n", "100000", "--out", tmp_path / "m", "-q"])
+    assert status == 2 and out == "" and "Traceback" not in err
+    last = err.strip().splitlines()[-1]
+    assert "--n: a grid of 10000000000 points needs about" in last and "enough for --n" in last, last
+    assert time.perf_counter() - t0 < 10 and list((tmp_path / "m").iterdir()) == []
+
+
+def test_grid_check_names_memory_and_disk_limits(tmp_path):
+    from runtime.cli import UsageError, check_grid_fits
+    with pytest.raises(UsageError, match=r"needs about 0\.233 GiB of memory .* enough for --n 7327 at most"):
+        check_grid_fits("--n", 10000, 10 ** 8, 2.5, 1.0, tmp_path, available=2 ** 27, free_disk=2 ** 40)
+    with pytest.raises(UsageError, match=r"writes about 0\.0931 GiB .* enough for --n 5792 at most"):
+        check_grid_fits("--n", 10000, 10 ** 8, 1.0, 1.0, tmp_path, available=2 ** 40, free_disk=2 ** 25)
+    check_grid_fits("--n", 100, 10 ** 4, 250, 140, tmp_path, available=2 ** 30, free_disk=2 ** 30)   # fits
+
+
+def test_map_memory_per_point_is_an_upper_bound(tmp_path):
+    """MAP_BYTES_PER_POINT bounds the measured peak: child RSS at --n 300 minus that at --n 2
+    (same code path), per point; measured 116 B/point (AVX2 machine)."""
+    import resource
+    from runtime.wang_gui_xu.cli import MAP_BYTES_PER_POINT
+    peaks = {}
+    for n in (2, 300):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+        r = subprocess.run([sys.executable, "-m", "runtime", "wang-gui-xu", "map", "-q", "--n", str(n),
+                            "--out", str(tmp_path / str(n))], cwd=ROOT, capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        peaks[n] = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+        assert peaks[n] >= before
+    # ru_maxrss of the children is the largest child so far [KiB]: the n = 300 run is the larger
+    per_point = (peaks[300] - peaks[2]) * 1024 / (300 ** 2 - 2 ** 2)
+    assert 0 < per_point <= MAP_BYTES_PER_POINT, per_point
+
+
 # ------------------------------------------------------------------ wang-gui-xu point
 
 def test_point_json_equals_the_kernels_and_the_eigenvalues_of_D(wgx_py):

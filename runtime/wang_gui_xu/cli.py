@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from ..cli import (UsageError, add_action, finite_float, int_at_least, output_dir, plain,
+from ..cli import (UsageError, add_action, check_grid_fits, finite_float, int_at_least, output_dir, plain,
                    positive_float, print_json)
 from . import constants as C
 
@@ -29,6 +29,13 @@ i_x (sigma_x) outer, i_y (sigma_y) inner) and prints the stable fraction."""
 
 POINT_EXAMPLE = """  python -m runtime wang-gui-xu point --J2 0.2 --Ixx 5e3 --Iyy 6e3 --Izz 9e3
   python -m runtime wang-gui-xu point --J2 0.2 --Ixx 5e3 --Iyy 6e3 --Izz 9e3 --re 7e6 --json"""
+
+#: Peak memory of ``map`` per grid point [bytes]: the map's arrays (6 float64 + 6 bool), the
+#: temporaries of solve_Re and the kernels, the CSV rows and the drawing.  Measured peak RSS
+#: minus the interpreter's: 173 B/point at --n 1000, 195 at --n 2000 (AVX2 machine); 250 is
+#: that rounded up.  The CSV takes <= 140 bytes per row (133 measured at --n 2000).
+MAP_BYTES_PER_POINT = 250
+CSV_BYTES_PER_POINT = 140
 
 CSV_COLUMNS = ("sigma_x", "sigma_y", "mu", "eps", "m", "Ixx", "Iyy", "Izz", "Re", "physical", "stable")
 
@@ -100,6 +107,7 @@ def run_map(args, progress):
     if not lo < hi:
         raise UsageError("--sigma-range", f"needs LO < HI, got {plain(lo)} {plain(hi)}")
     out = output_dir("--out", args.out)
+    check_grid_fits("--n", args.n, args.n * args.n, MAP_BYTES_PER_POINT, CSV_BYTES_PER_POINT, out)
     progress(f"map {args.n} x {args.n}: J2 = {args.J2:g}, Ixx/m = {args.ixx_over_m:g} m^2, "
              f"Omega = {args.omega:g} 1/s, backend {args.backend}")
     smap = stability_map(args.J2, args.ixx_over_m, n=args.n, backend=args.backend, mu=args.mu,
@@ -231,7 +239,7 @@ def run_point(args, progress):
     print(f"Omega_e = {math.sqrt(Omega2):.12g} 1/s")
     print("coefficients of (38) (equilibrium form, double-double where terms cancel):")
     for name, v in result["coefficients"].items():
-        print(f"  {name} = {v:.15g}")
+        print(f"  {name} = {v:.12g}")
     fmt = lambda r: f"{r.real:.9g}" if r.imag == 0 else f"{r.real:.9g} {r.imag:+.9g}i"
     print(f"roots s^2 [1/s^2] of m^2 Izz s^4 + A2 s^2 + A0:  " + ", ".join(fmt(r) for r in in_plane))
     print(f"  {why_in}")
