@@ -27,10 +27,11 @@ derive: $(STAMP)
 derive-force: $(STAMP)
 	$(PY) -m derive --force
 
-# Both cores (pytest-xdist, --dist loadfile keeps a module's tests and fixtures in one worker);
+# Both cores (pytest-xdist, --dist loadgroup: a module's tests stay in one worker, and each paper's
+# build is made once and shared by its freshness and registry tests: tests/conftest.py);
 # the ten slowest tests are listed at the end.
 test: $(STAMP)
-	$(PY) -m pytest -q -n 2 --dist loadfile --durations=10 tests
+	$(PY) -m pytest -q -n 2 --dist loadgroup --durations=10 tests
 
 # The papers, in the order of derive/core/papers.py (the one list of papers); expanded in the
 # recipes, after the venv exists.

@@ -17,6 +17,7 @@ module, ``load_c_library`` the raw ``ctypes.CDLL``; typed C front ends live with
 """
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import functools
 import hashlib
@@ -38,6 +39,10 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 #: is "on", and aarch64 has FMA), so that the C and numpy kernels round identically.
 CFLAGS = ("-O3", "-std=c99", "-fPIC", "-shared", "-ffp-contract=off", "-fopenmp-simd", "-DWGX_SIMD")
 LDLIBS = ("-lm",)
+#: Warnings of the object build; the compiler's output is kept in ``<object>.log`` (empty for
+#: the committed kernels: tests/test_generated_fresh.py), so the one optimised compilation is
+#: also the warning check.
+WARNINGS = ("-Wall", "-Wextra", "-Wpedantic")
 #: Tried in addition, if the compiler accepts them (the first set that compiles): the .so is
 #: built for (and cached on) this machine, so the widest vector unit can be used (AVX2 doubles
 #: the batch throughput).  Results are unchanged: vector IEEE operations round like scalar ones
@@ -158,9 +163,28 @@ def _compile_atomically(cmd_tail, target: Path, cc: str, flags, what: str, verbo
                 f"{what} failed (exit {proc.returncode}):\n$ {' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
         os.chmod(tmp, 0o755)          # mkstemp creates 0600
         os.replace(tmp, target)
+        return proc.stdout + proc.stderr
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
+
+
+@contextlib.contextmanager
+def _build_lock(target: Path):
+    """An exclusive lock on ``<target>.lock`` (where fcntl exists): two processes that need the
+    same object compile it once, the second waits and reuses it."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover - not POSIX: the atomic rename alone keeps it safe
+        yield
+        return
+    with open(target.with_name(target.name + ".lock"), "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
 
 
 def build_c_object(name: str, *, generated_dir=None, build_dir=None, verbose: bool = False) -> Path:
@@ -176,13 +200,17 @@ def build_c_object(name: str, *, generated_dir=None, build_dir=None, verbose: bo
             raise FileNotFoundError(
                 f"generated C kernel {p} not found; run `make derive` to generate it")
     cc = find_c_compiler()
-    flags = tuple(f for f in CFLAGS if f != "-shared") + tuple(native_flags(cc))
+    flags = tuple(f for f in CFLAGS if f != "-shared") + tuple(native_flags(cc)) + WARNINGS
     h = hashlib.sha256()
     for part in (src.read_bytes(), hdr.read_bytes(), "\0".join((cc,) + flags).encode()):
         h.update(hashlib.sha256(part).digest())
     obj = _build_dir(build_dir) / f"{name}-{h.hexdigest()[:16]}.o"
-    if not obj.is_file():
-        _compile_atomically(["-c", "-I", str(cdir), str(src)], obj, cc, flags, f"compiling {src}", verbose)
+    with _build_lock(obj):
+        if not obj.is_file():
+            log = _compile_atomically(["-c", "-I", str(cdir), str(src)], obj, cc, flags, f"compiling {src}", verbose)
+            tmp = obj.with_name(obj.name + ".log.tmp")
+            tmp.write_text(log)
+            os.replace(tmp, obj.with_suffix(".log"))
     return obj
 
 
@@ -202,6 +230,7 @@ def build_c(name: str, *, generated_dir=None, build_dir=None, verbose: bool = Fa
     link = ("-shared",)
     h = hashlib.sha256("\0".join((obj.name, cc) + link + LDLIBS).encode())
     so = obj.parent / f"{name}-{h.hexdigest()[:16]}.so"
-    if not so.is_file():
-        _compile_atomically([str(obj), *LDLIBS], so, cc, link, f"linking {obj}", verbose)
+    with _build_lock(so):
+        if not so.is_file():
+            _compile_atomically([str(obj), *LDLIBS], so, cc, link, f"linking {obj}", verbose)
     return so

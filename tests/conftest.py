@@ -1,5 +1,12 @@
 """Fixtures shared by the tests of every paper (tests/<key>/): the repository root on sys.path,
-the generated modules and C libraries, the registry entries built and checked once per session."""
+the generated modules and C libraries, and each paper's build (derivation, kernels, registry
+entries, every entry checked), made once per run.
+
+Scheduling (``make test`` runs ``pytest -n 2 --dist loadgroup``): every test that needs a paper's
+build (``<prefix>_build`` / ``<prefix>_entries``, or an explicit ``xdist_group("paper:<key>")``)
+is put in that paper's group, so the build is made once, in one worker, and shared by the
+freshness test and the registry tests; every other test is grouped by its module (what
+``--dist loadfile`` did).  The paper groups are scheduled first: they are the longest."""
 import pathlib
 import sys
 
@@ -22,6 +29,61 @@ def pytest_terminal_summary(terminalreporter):
     terminalreporter.write_line(describe())
 
 
+#: fixtures that need a paper's build -> the paper's key
+BUILD_FIXTURES = {"wgx_build": "wang_gui_xu", "wgx_entries": "wang_gui_xu", "be_build": "barkin_elipe",
+                  "be_entries": "barkin_elipe", "dm_build": "de_moraes", "dm_entries": "de_moraes"}
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    """Groups for --dist loadgroup (module docstring); paper groups first, longest first."""
+    from derive.core.papers import PAPERS
+    keys = list(PAPER_BUILD_ORDER) + [p.key for p in PAPERS if p.key not in PAPER_BUILD_ORDER]
+    order = {f"paper:{k}": i for i, k in enumerate(keys)}
+    for item in items:
+        groups = [m.args[0] if m.args else m.kwargs.get("name") for m in item.iter_markers("xdist_group")]
+        if not groups:
+            keys = {BUILD_FIXTURES[f] for f in getattr(item, "fixturenames", ()) if f in BUILD_FIXTURES}
+            assert len(keys) <= 1, (item.nodeid, keys)
+            group = f"paper:{keys.pop()}" if keys else item.nodeid.split("::")[0]
+            item.add_marker(pytest.mark.xdist_group(group))
+
+    def rank(item):
+        g = next(item.iter_markers("xdist_group")).args[0]
+        return order.get(g, len(order))
+    items.sort(key=rank)                           # stable: the rest keeps collection order
+
+
+_BUILDS = {}
+
+#: the order in which the paper groups are scheduled (longest build first; measured cold:
+#: de Moraes ~38 s, Wang-Gui-Xu ~35 s, Barkin & Elipe ~31 s on the AVX2 machine)
+PAPER_BUILD_ORDER = ("de_moraes", "wang_gui_xu", "barkin_elipe")
+
+
+def paper_build(key):
+    """``derive.core.build.build_output(key)``: derived and checked once per worker process."""
+    if key not in _BUILDS:
+        from derive.core.build import Progress, build_output
+        _BUILDS[key] = build_output(key, Progress(quiet=True))
+    return _BUILDS[key]
+
+
+@pytest.fixture(scope="session")
+def wgx_build():
+    return paper_build("wang_gui_xu")
+
+
+@pytest.fixture(scope="session")
+def be_build():
+    return paper_build("barkin_elipe")
+
+
+@pytest.fixture(scope="session")
+def dm_build():
+    return paper_build("de_moraes")
+
+
 @pytest.fixture(scope="session")
 def wgx_py():
     from runtime.loader import load_python
@@ -35,21 +97,15 @@ def wgx_c():
 
 
 @pytest.fixture(scope="session")
-def wgx_entries():
-    """The WGX registry entries, built and checked once per session (the check is in `entries`)."""
-    from derive.core.build import Progress
-    from derive.wang_gui_xu import comparisons
-    entries, _ = comparisons.entries(Progress(quiet=True))
-    return {e.id: e for e in entries}
+def wgx_entries(wgx_build):
+    """The WGX registry entries of the build (checked by it: derive/core/registry.py:check)."""
+    return {e.id: e for e in wgx_build.entries}
 
 
 @pytest.fixture(scope="session")
-def be_entries():
-    """The Barkin & Elipe registry entries, built and checked once per session."""
-    from derive.barkin_elipe import comparisons
-    from derive.core.build import Progress
-    entries, _ = comparisons.entries(Progress(quiet=True))
-    return {e.id: e for e in entries}
+def be_entries(be_build):
+    """The Barkin & Elipe registry entries of the build (checked by it)."""
+    return {e.id: e for e in be_build.entries}
 
 
 @pytest.fixture(scope="session")
@@ -59,12 +115,9 @@ def be_py():
 
 
 @pytest.fixture(scope="session")
-def dm_entries():
-    """The de Moraes registry entries, built and checked once per session."""
-    from derive.core.build import Progress
-    from derive.de_moraes import comparisons
-    entries, _ = comparisons.entries(Progress(quiet=True))
-    return {e.id: e for e in entries}
+def dm_entries(dm_build):
+    """The de Moraes registry entries of the build (checked by it)."""
+    return {e.id: e for e in dm_build.entries}
 
 
 @pytest.fixture(scope="session")

@@ -11,7 +11,6 @@ program's exact definitions (DDProgram.definitions) in 50 digits; its per-coeffi
 accuracy near cancellations is tested in tests/wang_gui_xu/test_accuracy.py."""
 import ctypes
 import functools
-import importlib
 
 import mpmath as mp
 import numpy as np
@@ -30,19 +29,12 @@ N_POINTS = 30
 BOUND = 1e-13
 
 
-def _defaults(key):
-    b = importlib.import_module(f"derive.{key}.build")
-    k = importlib.import_module(f"derive.{key}.kernels")
-    if key == "barkin_elipe":
-        return k.kernels(b.series_order())
-    if key == "de_moraes":
-        return k.kernels(b.e_order(), b.taylor_order())
-    return k.kernels()
-
-
 @functools.lru_cache(maxsize=None)
 def kernel_specs(key):
-    return {kk.name: kk for kk in _defaults(key)}
+    """The kernels of the paper's build in this run (tests/conftest.py:paper_build, shared with
+    the freshness and registry tests of the paper: the tests using it are in its xdist group)."""
+    from tests.conftest import paper_build
+    return {kk.name: kk for kk in paper_build(key).kernels}
 
 
 @functools.lru_cache(maxsize=None)
@@ -77,10 +69,11 @@ def _reference(key, name, values):
         return [_real(f(*[env[n] for n in names])) for names, f in outs]
 
 
-CASES = [(p.key, name) for p in PAPERS for name, _ in kernel_arguments(p.key)]
+CASES = [pytest.param(p.key, name, id=f"{p.key}.{name}", marks=pytest.mark.xdist_group(f"paper:{p.key}"))
+         for p in PAPERS for name, _ in kernel_arguments(p.key)]
 
 
-@pytest.mark.parametrize("key, name", CASES, ids=[f"{k}.{n}" for k, n in CASES])
+@pytest.mark.parametrize("key, name", CASES)
 def test_numpy_against_50_digit_evaluation(key, name):
     kernel = kernel_specs(key)[name]
     args = dict(kernel_arguments(key))[name]

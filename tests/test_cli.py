@@ -164,21 +164,28 @@ def test_grid_check_names_memory_and_disk_limits(tmp_path):
 
 
 def test_map_memory_per_point_is_an_upper_bound(tmp_path):
-    """MAP_BYTES_PER_POINT bounds the measured peak: child RSS at --n 300 minus that at --n 2
-    (same code path), per point; measured 116 B/point (AVX2 machine)."""
-    import resource
+    """MAP_BYTES_PER_POINT bounds the measured peak: the child's own peak RSS at --n 300 minus
+    that at --n 2 (same code path), per point; measured 116 B/point (AVX2 machine)."""
+    if not Path("/proc/self/status").exists():
+        pytest.skip("peak RSS is read from /proc (Linux)")
     from runtime.wang_gui_xu.cli import MAP_BYTES_PER_POINT
+    # VmHWM of /proc/self/status: this process image's peak RSS [kB] (getrusage's ru_maxrss
+    # would include the parent's RSS at fork time)
+    wrapper = ("import runpy, sys\n"
+               "sys.argv = ['runtime'] + sys.argv[2:]\n"
+               "try:\n    runpy.run_module('runtime', run_name='__main__')\n"
+               "finally:\n    hwm = [l.split()[1] for l in open('/proc/self/status') if l.startswith('VmHWM:')][0]\n"
+               "    open(sys.argv_peak, 'w').write(hwm)\n")
     peaks = {}
     for n in (2, 300):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-        r = subprocess.run([sys.executable, "-m", "runtime", "wang-gui-xu", "map", "-q", "--n", str(n),
+        peak = tmp_path / f"peak{n}"
+        code = wrapper.replace("sys.argv_peak", repr(str(peak)))
+        r = subprocess.run([sys.executable, "-c", code, "x", "wang-gui-xu", "map", "-q", "--n", str(n),
                             "--out", str(tmp_path / str(n))], cwd=ROOT, capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
-        peaks[n] = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-        assert peaks[n] >= before
-    # ru_maxrss of the children is the largest child so far [KiB]: the n = 300 run is the larger
+        peaks[n] = int(peak.read_text())                      # kB
     per_point = (peaks[300] - peaks[2]) * 1024 / (300 ** 2 - 2 ** 2)
-    assert 0 < per_point <= MAP_BYTES_PER_POINT, per_point
+    assert 0 < per_point <= MAP_BYTES_PER_POINT, (per_point, peaks)
 
 
 # ------------------------------------------------------------------ wang-gui-xu point

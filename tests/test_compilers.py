@@ -6,6 +6,7 @@ libraries built by every compiler give the numpy kernels' results bit for bit on
 Which compilers were found and exercised is printed (pytest -s, or the summary of skips): a
 compiler that is not installed is skipped, not failed (.ci/run installs clang when it can)."""
 import ctypes
+import os
 import shutil
 import subprocess
 
@@ -33,8 +34,8 @@ def _compile(cc, lang, std, src, out, extra=()):
     if cc == "tcc":
         cmd = [cc, "-Wall", "-Werror", *extra, "-c", str(src), "-o", str(out)]
     else:
-        # -O0: the front-end diagnostics (the -O2 gcc build is checked by test_generated_fresh.py,
-        # and the libraries below are built with -O2)
+        # -O0: the front-end diagnostics (the optimised gcc build, -O3 with the native flags, is
+        # checked warning-free by test_generated_fresh.py; the other libraries below use -O2)
         cmd = [cc, "-x", lang, std, *STRICT, "-O0", *extra, "-c", str(src), "-o", str(out)]
     return subprocess.run(cmd, capture_output=True, text=True)
 
@@ -88,12 +89,19 @@ int main() {
 @pytest.mark.parametrize("cc", ["gcc", "clang", "tcc"])
 def test_every_compiler_gives_the_numpy_results(tmp_path, cc):
     """Shared libraries built by each compiler (contraction off where the compiler has the
-    switch; tcc never fuses) evaluate one kernel per paper exactly as numpy does."""
+    switch; tcc never fuses) evaluate one kernel per paper exactly as numpy does.  gcc: the
+    runtime loader's library when its compiler ($CC or cc) is gcc (-O3 and the native flags,
+    runtime/loader.py: the build users get and the other tests use, compiled once per run);
+    otherwise, and for clang and tcc, -O2 here."""
     if not FOUND[cc]:
         pytest.skip(f"{cc} not installed")
     flags = ["-shared", "-fPIC", "-O2"] + (["-ffp-contract=off"] if cc != "tcc" else [])
     libs = {}
     for mod in ("wang_gui_xu", "de_moraes"):
+        from runtime.loader import build_c, find_c_compiler
+        if cc == "gcc" and "gcc" in os.path.basename(os.path.realpath(find_c_compiler())):
+            libs[mod] = ctypes.CDLL(str(build_c(mod)))
+            continue
         so = tmp_path / f"{mod}-{cc}.so"
         r = subprocess.run([cc, *flags, "-o", str(so), str(GEN / f"{mod}.c"), "-lm"], capture_output=True, text=True)
         assert r.returncode == 0, r.stderr

@@ -17,6 +17,7 @@ def test_check_positive_and_finite_messages():
         check_finite("eps", [0.0, 1.0, math.nan])
     with pytest.raises(ValueError, match=r"mu must be a real number"):
         check_finite("mu", "abc")
+    # exact: the valid input is returned unchanged
     assert check_positive("m", 2.0) == 2.0
 
 

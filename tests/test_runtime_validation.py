@@ -1,9 +1,11 @@
 """Every public runtime function with numeric inputs, walked with bad inputs: each raises a
 ValueError that names the argument and prints the offending value as a plain number (never
-np.float64(...)), or returns the NaN its docstring documents.
+np.float64(...)), or returns the NaN its docstring documents.  The public callables left out,
+and the few that do not validate their inputs (marked NOT VALIDATED), are listed in NOT_WALKED.
 
 Expected messages are the documented ones (the functions' docstrings)."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -65,7 +67,46 @@ CASES = [
     (R3B.l4_taylor, dict(mu=0.7), "mu", "0.7"),
     (R3B.frequencies, dict(mu=0.1), "mu", "0.1"),
     (R3B.resonance_mu, dict(k1=0, k2=1), "k1", "0"),
+    (WM.stable_fraction_table, dict(n=0), "n", "0"),
+    (BE.validate_coefficients, dict(C={(3, 1): np.nan}, S={}), "C[(3, 1)]", "nan"),
+    (DST.analyse_point, dict(sat=SAT, L1=np.nan, L2=1.0, L3=0.1, l2=0.0, l3=0.0), "L1", "nan"),
+    (DST.verdicts, dict(sat=SAT, L1=np.inf), "L1", "inf"),
+    (normal_form.check_taylor, dict(taylor={(0, 2, 0, 0): np.nan}), "taylor[(0, 2, 0, 0)]", "nan"),
+    (normal_form.birkhoff, dict(taylor={(2, 0, 0, 0): 0.5, (0, 2, 0, 0): 0.5, (0, 0, 2, 0): 0.2,
+                                        (0, 0, 0, 2): 0.2}, order=1), "order", "1"),
 ]
+
+MODULES = (V, WI, WO, WM, WC, BE, BB, DS, DEQ, DST, normal_form, R3B)
+
+#: Public callables of MODULES that the walk leaves out, and why.  Anything public that is neither
+#: walked nor listed here fails test_every_public_function_is_walked (a new function must be
+#: walked or explained).  "NOT VALIDATED" marks functions with numeric inputs that accept bad ones
+#: (measured: NaN in, NaN or a LinAlgError out, no ValueError): gaps in runtime/, not in the walk.
+NOT_WALKED = {
+    V.first_bad: "message helper (index and value of the first offender), not a validator",
+    V.plain: "message helper (formats a number), not a validator",
+    WI.physical_mask: "documented to return False on bad moments (test_documented_nans)",
+    WM.StabilityMap: "result container", WM.table_row: "takes a StabilityMap",
+    WM.resolve_backend: "no numeric input", WM.load_backend: "no numeric input",
+    BE.StationarySolution: "result container", BE.series_order: "no input",
+    BE.coefficient_names: "an int n_max (n_max < 3 gives no names, a float a TypeError)",
+    DEQ.Equilibrium: "result container", DST.PointVerdict: "result container",
+    DST.available_order: "no input",
+    DEQ.equations: "NOT VALIDATED: equations(sat, nan, ...) returns NaN right-hand sides",
+    DST.scaled_residual: "NOT VALIDATED: a NaN coordinate gives a NaN residual",
+    normal_form.KovalevSavchenko: "result container", normal_form.LinearNormalForm: "result container",
+    normal_form.BirkhoffNormalForm: "result container",
+    normal_form.hessian: "NOT VALIDATED: a NaN coefficient gives a NaN Hessian",
+    normal_form.linear_normal_form: "NOT VALIDATED: a NaN matrix raises numpy's LinAlgError",
+    normal_form.resonances: "NOT VALIDATED: alpha = (nan, 1) or max_order = 0 return [] silently",
+}
+
+
+def _public_callables(mod):
+    """Functions and classes a module defines publicly (its __all__, else its public names)."""
+    names = getattr(mod, "__all__", None) or [n for n in dir(mod) if not n.startswith("_")]
+    objs = (getattr(mod, n) for n in names)
+    return {o for o in objs if callable(o) and getattr(o, "__module__", None) == mod.__name__}
 
 
 @pytest.mark.parametrize("fn, kwargs, argname, value", CASES,
@@ -74,23 +115,33 @@ def test_bad_input_is_rejected_with_a_plain_message(fn, kwargs, argname, value):
     with np.errstate(all="ignore"), pytest.raises(ValueError) as ei:
         fn(**kwargs)
     msg = str(ei.value)
-    assert argname in msg, msg
-    assert value in msg, msg
+    # as whole words: a one-letter name ("n", "e") or a value ("0") would otherwise match anywhere
+    assert re.search(rf"(?<![\w.]){re.escape(argname)}(?!\w)", msg), msg
+    assert re.search(rf"(?<![\w.]){re.escape(value)}(?![\w.])", msg), msg
     assert "np.float64" not in msg and "array(" not in msg, msg
 
 
 def test_documented_nans():
     """The NaNs the docstrings promise: physical_mask is False on NaN; inertia_from_sigmas gives NaN
     on the singular line sigma_y = 1; solve_Re(nan_if_no_root=True) gives NaN without a root."""
+    # exact: a verdict on NaN (the literals are inputs)
     assert not WI.physical_mask(np.nan, 1.0, 1.0)
     Ixx, Iyy, Izz = WI.inertia_from_sigmas(1.0, 0.3, 1.0)
+    # exact: Ixx = (Ixx/m) m = 1.0 * 1.0
     assert math.isnan(Iyy) and math.isnan(Izz) and Ixx == 1.0
+    # exact: a NaN (K ~ eps = -2e15 m^2, an input, is 208 x below the no-root threshold -9.6e12 m^2)
     assert math.isnan(WO.solve_Re(**{**OK7, "eps": -2e15}, nan_if_no_root=True))
 
 
 def test_every_public_function_is_walked():
-    """The walk covers every public function with numeric inputs of these runtime modules."""
+    """The walk covers every public function with numeric inputs of these runtime modules: each
+    public callable of MODULES is walked or listed in NOT_WALKED with its reason."""
     walked = {c[0] for c in CASES}
+    public = set().union(*(_public_callables(m) for m in MODULES))
+    unexplained = public - walked - set(NOT_WALKED)
+    assert not unexplained, sorted(f"{f.__module__}.{f.__name__}" for f in unexplained)
+    assert not walked & set(NOT_WALKED)
+    assert set(NOT_WALKED) <= public          # no stale entries
     expected = {V.check_positive, V.check_finite, V.real_scalar, V.check_interval, V.positive_int,
                 WI.inertia_from_sigmas, WI.sigmas_from_inertia, WI.check_inertia, WO.kepler_radius, WO.potential_K,
                 WO.solve_Re, WM.cell_centres, WM.stability_map, WC.eps_of_J2, WC.figure_number,

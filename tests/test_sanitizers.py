@@ -93,6 +93,11 @@ def _garbage(base):
     return np.array(rows), where
 
 
+#: -O0: every access and operation instrumented as written, and the de Moraes source compiles
+#: in ~1.5 s instead of ~13 s at -O1 (the optimised build is exercised by the other tests).
+SANITIZE_OPT = "-O0"
+
+
 @pytest.fixture(scope="module")
 def sanitized_runs(tmp_path_factory):
     cc = shutil.which("gcc") or shutil.which("clang")
@@ -106,7 +111,7 @@ def sanitized_runs(tmp_path_factory):
         src = tmp / f"driver_{module}.c"
         src.write_text(_driver_source(module, protos))
         exe = tmp / f"driver_{module}"
-        r = subprocess.run([cc, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+        r = subprocess.run([cc, "-std=c99", "-g", SANITIZE_OPT, "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
                             "-fno-omit-frame-pointer", "-I", str(GEN), str(src), str(GEN / f"{module}.c"), "-o", str(exe), "-lm"],
                            capture_output=True, text=True)
         assert r.returncode == 0, r.stderr

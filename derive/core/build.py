@@ -92,21 +92,34 @@ class Progress:
 MAX_WORKERS = 2
 
 
-def _build_paper(key, quiet, versions, t0=None):
-    """Build one paper in a worker: derive, render its kernels and its REPORT section.
-    Returns (files, report section, key) -- strings only, so nothing SymPy crosses processes."""
-    from . import report
-    from .codegen import render_kernels, template_environment
-    progress = Progress(quiet, t0)                # t0: the parent's clock (fork keeps perf_counter)
-    env = template_environment(ROOT / "templates")
+def build_output(key, progress):
+    """Derive paper ``key``: its ``PaperOutput`` (kernels and registry entries, every entry
+    checked by the paper's build)."""
     out = importlib.import_module(f"derive.{key}.build").build(progress)
     if out.module != key:
         raise AssertionError(f"paper {key!r} builds module {out.module!r}")
+    return out
+
+
+def render_output(out, versions, progress=None):
+    """The generated files {relative path: text} of a built paper and its REPORT section."""
+    from . import report
+    from .codegen import render_kernels, template_environment
+    env = template_environment(ROOT / "templates")
     header = dict(out.header_info, tool_versions=", ".join(f"{k} {v}" for k, v in versions.items()))
-    progress(f"{out.key}: rendering {len(out.kernels)} kernels")
+    if progress is not None:
+        progress(f"{out.key}: rendering {len(out.kernels)} kernels")
     files = render_kernels(out.kernels, template_env=env, module=out.module, prefix=out.prefix,
                            header_info=header)
-    return files, report.render_paper(env, out), key
+    return files, report.render_paper(env, out)
+
+
+def _build_paper(key, quiet, versions, t0=None):
+    """Build one paper in a worker: derive, render its kernels and its REPORT section.
+    Returns (files, report section, key) -- strings only, so nothing SymPy crosses processes."""
+    progress = Progress(quiet, t0)                # t0: the parent's clock (fork keeps perf_counter)
+    files, section = render_output(build_output(key, progress), versions, progress)
+    return files, section, key
 
 
 def generate(progress, workers=MAX_WORKERS):

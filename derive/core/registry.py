@@ -40,6 +40,9 @@ class Entry:
     domain: Optional[dict] = None     # symbol -> (lo, hi) for numeric sampling
     transform: Optional[Callable] = None   # applied to each side before comparing
     witness: Optional[dict] = None    # filled by `check`
+    proof: Optional[dict] = None      # filled by `check`: what it established (see `check`)
+    prepared: dict = dataclasses.field(default_factory=dict, repr=False, compare=False)
+                                      # cache of `_prepare`, keyed by (object, transform)
     details: str = ""                 # extra markdown for the report (e.g. term tables)
     exact_form: bool = False          # both sides are in a canonical form in which expand()
                                       # decides equality (no simplify: fast for large errata)
@@ -59,8 +62,16 @@ def _as_list(obj):
 
 
 def _prepare(entry, obj):
-    obj = entry.transform(obj) if entry.transform else obj
-    return _as_list(obj)
+    """``obj`` (the derived, printed or corrected side) as a flat list, after the entry's
+    transform.  Cached per entry and object: a check compares the same sides symbolically,
+    numerically and for a witness, and a transform (a series expansion, a substitution) can
+    cost more than the comparison."""
+    key = (id(obj), id(entry.transform))
+    hit = entry.prepared.get(key)
+    if hit is None or hit[0] is not obj or hit[1] is not entry.transform:
+        hit = entry.prepared[key] = (obj, entry.transform,
+                                     _as_list(entry.transform(obj) if entry.transform else obj))
+    return hit[2]
 
 
 def is_zero(expr):
@@ -242,11 +253,15 @@ def find_witness(entry, n=50):
 
 
 def check(entry):
-    """Prove the verdict; raise AssertionError with a message if it does not hold."""
+    """Prove the verdict; raise AssertionError with a message if it does not hold.  Records in
+    ``entry.proof`` what was established: for a match, symbolic equality and the largest 40-digit
+    difference at 8 sample points; for an erratum, the witness and corrected == derived."""
     if entry.verdict == MATCH:
         assert symbolically_equal(entry, entry.printed, numeric_first=False), f"{entry.id}: printed != derived"
         limit = entry.tolerance if entry.kind == "value" else 1e-25
-        assert numeric_difference(entry, entry.printed) <= limit, f"{entry.id}: numeric mismatch"
+        diff = numeric_difference(entry, entry.printed)
+        assert diff <= limit, f"{entry.id}: numeric mismatch"
+        entry.proof = {"symbolically_equal": True, "numeric_difference": float(diff), "limit": limit}
     elif entry.verdict == ERRATUM:
         assert entry.explanation, f"{entry.id}: erratum without explanation"
         if entry.printed is not None:
@@ -257,8 +272,11 @@ def check(entry):
         else:
             entry.witness = {"point": {}, "component": 0, "printed": "(missing from the text)",
                              "derived": sp.sstr(entry.derived)}
+        corrected_ok = None
         if entry.corrected is not None:
             assert symbolically_equal(entry, entry.corrected, numeric_first=False), f"{entry.id}: corrected != derived"
+            corrected_ok = True
+        entry.proof = {"witness": entry.witness is not None, "corrected_equals_derived": corrected_ok}
     else:
         raise ValueError(f"{entry.id}: unknown verdict {entry.verdict}")
     return entry

@@ -157,6 +157,8 @@ def main(argv=None):
     p.add_argument("--backend", choices=("python", "c"), default="python")
     p.add_argument("--n-fine", type=int, default=801,
                    help="grid for the classical-region contour lines")
+    p.add_argument("--figures", type=int, nargs="+", default=None, metavar="N",
+                   help="only these figures (numbers 3-17); the overview needs all of them")
     args = p.parse_args(argv)
 
     out = Path(args.out)
@@ -183,9 +185,10 @@ def main(argv=None):
               f"(classical {100 * smap.classical_fraction:.2f}%, agreement "
               f"{100 * smap.agreement_with_classical:.2f}%){note} -> {path}", flush=True)
 
-    rows = stable_fraction_table(n=args.n, backend=kern, progress=progress)
-    save_overview(out / "overview.png", maps_by_fig, fine)
-    print(f"[{time.perf_counter() - t0:7.1f}s] overview -> {out / 'overview.png'}", flush=True)
+    rows = stable_fraction_table(n=args.n, backend=kern, progress=progress, figures=args.figures)
+    if args.figures is None:
+        save_overview(out / "overview.png", maps_by_fig, fine)
+        print(f"[{time.perf_counter() - t0:7.1f}s] overview -> {out / 'overview.png'}", flush=True)
     write_csv(out / "stable_fraction.csv", rows)
     print(f"[{time.perf_counter() - t0:7.1f}s] table -> {out / 'stable_fraction.csv'}", flush=True)
     return 0

@@ -229,13 +229,18 @@ def table_row(smap: StabilityMap) -> dict:
     }
 
 
-def stable_fraction_table(n=201, backend="python", return_maps=False, progress=None, **kw):
+def stable_fraction_table(n=201, backend="python", return_maps=False, progress=None, figures=None, **kw):
     """Rows (dicts with keys ``TABLE_COLUMNS``) for the 15 case-study maps, Figures 3-17
-    in order.  ``kw`` is passed to ``stability_map`` (mu, a_E, Omega, m).  With
-    ``return_maps`` returns (rows, maps).  ``progress``: optional callable(fig, smap)."""
+    in order (or only ``figures``, a subset of their numbers).  ``kw`` is passed to
+    ``stability_map`` (mu, a_E, Omega, m).  With ``return_maps`` returns (rows, maps).
+    ``progress``: optional callable(fig, smap)."""
     rows, maps = [], []
     backend = load_backend(backend)
-    for fig in sorted(C.FIGURES):
+    chosen = sorted(C.FIGURES) if figures is None else sorted(set(figures))
+    bad = [f for f in chosen if f not in C.FIGURES]
+    if bad:
+        raise ValueError(f"figures must be among {sorted(C.FIGURES)}, got {bad}")
+    for fig in chosen:
         J2, a = C.FIGURES[fig]
         smap = stability_map(J2, a, n=n, backend=backend, **kw)
         row = table_row(smap)

@@ -1,12 +1,18 @@
-"""Independent check of the eps-series (16) of Barkin & Elipe: solve f = g = h = 0 of (15)
-numerically at high precision (mpmath, 40 digits) for a sequence of eps and measure how fast
-the order-k truncation error falls.  Used by tests/barkin_elipe/test_series.py and
-runtime/bench (report of the observed orders).
+"""Check of the eps-series (16) of Barkin & Elipe: solve f = g = h = 0 of (15) numerically at
+high precision (mpmath, 40 digits) for a sequence of eps and measure how fast the order-k
+truncation error falls.  Used by tests/barkin_elipe/test_series.py.
 
 The exact system is the derived (15) with harmonics 3..N_EXACT (derive.barkin_elipe.
-unrestricted.fgh, which shares no code with the series engine: it is the equilibrium equations
-of H (4), not their expansion).  Orders 1..3 come from the generated numpy kernel, orders
-4..N_MAX from the derivation itself (series_solution(N_MAX), evaluated in mpmath).
+unrestricted.fgh): the equilibrium equations of H (4) themselves, which the series engine
+expands.  So this checks the perturbation solution (the expansion, its orders, the kernel) against
+the equations it solves, not the equations: those are checked independently, typed from the
+paper, by tests/barkin_elipe/test_runtime.py (exact_equilibrium).  Orders 1..3 come from the
+generated numpy kernel, orders 4..N_MAX from the derivation itself (series_solution(N_MAX),
+evaluated in mpmath).
+
+Floor of the computation (observed_orders fits only far above it): the Newton stopping test of
+exact_solution (|dx| < 10^-(DPS - 5)) and, for orders 1..3, the double rounding of the kernel's
+coefficients, known exactly here (kernel - derivation, at 40 digits).
 """
 import functools
 
@@ -21,6 +27,11 @@ N_MAX = 5
 N_EXACT = N_MAX + 3
 DPS = 40
 EPS_SEQUENCE = (2.5e-4, 5e-4, 1e-3, 2e-3)   # inside the radius of convergence (see random_case)
+#: points of an order fit count only where the error exceeds this many times its floor
+# bound: model, far above the floor (tests/README.md): a floor <= 1e-3 of the error changes a
+# least-squares slope over the 4 points of EPS_SEQUENCE (spacing ln 2) by <= 1e-3 * 4/(5 ln 2)
+# = 1.2e-3, against the decision margin 0.5 of the order tests
+FLOOR_FACTOR = 1e3
 
 
 @functools.lru_cache(maxsize=None)
@@ -96,7 +107,14 @@ def exact_solution(coeffs, b, psi0, e, guess):
 
 
 def truncation_errors(be_py, seed):
-    """{(var, k): [|exact - partial sum of order k| for eps in EPS_SEQUENCE]}."""
+    """(errors, floors, deviations):
+    errors {(var, k): [|exact - partial sum of order k| for eps in EPS_SEQUENCE]};
+    floors {(var, k): [floor of that error for eps in EPS_SEQUENCE]}: the Newton stopping test
+        10^-(DPS - 5) plus, for k <= 3, sum_j |kernel_j - derived_j| eps^j (the double rounding of
+        the kernel's coefficients, which the partial sum carries, known exactly here);
+    deviations {(var, k): |kernel_k - derived_k| / |derived_k|} for k = 1..3 (0 where both are 0,
+        inf where only the derived one is): a wrong kernel coefficient must not pass for rounding
+        in the floor, so the caller bounds these (test_series.py)."""
     coeffs, b, psi0 = random_case(seed)
     names = coefficient_symbols(3, N_EXACT)
     C = {(int(s.name.split("_")[1]), int(s.name.split("_")[2])): coeffs[s.name] for s in names if s.name[0] == "C"}
@@ -112,7 +130,15 @@ def truncation_errors(be_py, seed):
         derived = {name: [mp[f"{name}{k}"](psi0, mpmath.mpf(b), *vals) for k in range(1, N_MAX + 1)]
                    for name in ("p", "r", "psi")}
         kernel = {name: [mpmath.mpf(float(gen[f"{name}{k}"])) for k in range(1, 4)] for name in ("p", "r", "psi")}
-    errors = {}
+    deviations = {}
+    with mpmath.workdps(DPS):
+        for v in ("p", "r", "psi"):
+            for k in range(1, 4):
+                g, d = kernel[v][k - 1], derived[v][k - 1]
+                deviations[(v, k)] = (float(abs(g - d) / abs(d)) if d != 0
+                                      else (0.0 if g == 0 else float("inf")))
+    errors, floors = {}, {}
+    newton = mpmath.mpf(10) ** (-DPS + 5)
     base = {"p": mpmath.mpf(1), "r": mpmath.mpf(1), "psi": psi0}
     for e in EPS_SEQUENCE:
         with mpmath.workdps(DPS):
@@ -123,10 +149,19 @@ def truncation_errors(be_py, seed):
                     coef = kernel if k <= 3 else derived
                     part = base[v] + sum(coef[v][j - 1] * mpmath.mpf(e) ** j for j in range(1, k + 1))
                     errors.setdefault((v, k), []).append(float(abs(ex[v] - part)))
-    return errors
+                    rounding = sum(abs(coef[v][j - 1] - derived[v][j - 1]) * mpmath.mpf(e) ** j
+                                   for j in range(1, k + 1))
+                    floors.setdefault((v, k), []).append(float(newton + rounding))
+    return errors, floors, deviations
 
 
-def observed_orders(errors):
-    """Least-squares slope of log(error) against log(eps), per (variable, order)."""
-    x = np.log(np.array(EPS_SEQUENCE))
-    return {key: float(np.polyfit(x, np.log(np.array(v)), 1)[0]) for key, v in errors.items()}
+def observed_orders(errors, floors):
+    """{(variable, order): (slope, n)}: least-squares slope of log(error) against log(eps) over
+    the n points of EPS_SEQUENCE whose error exceeds FLOOR_FACTOR times its floor (n < 2: nan)."""
+    out = {}
+    for key, v in errors.items():
+        keep = [j for j, (err, fl) in enumerate(zip(v, floors[key])) if err > FLOOR_FACTOR * fl]
+        x = np.log(np.array(EPS_SEQUENCE)[keep])
+        y = np.log(np.array(v)[keep])
+        out[key] = (float(np.polyfit(x, y, 1)[0]) if len(keep) >= 2 else float("nan"), len(keep))
+    return out

@@ -4,6 +4,8 @@ import pytest
 import sympy as sp
 
 from derive.core.registry import ERRATUM, MATCH, check, symbolically_equal
+from tests.registry_support import assert_proved
+
 
 BE_IDS = ['be:eq2',
            'be:Pnk0',
@@ -120,7 +122,7 @@ def test_entry(be_entries, eid):
         assert e.witness is not None and e.witness["printed"] != e.witness["derived"]
     else:
         assert e.verdict == MATCH
-    check(e)
+    assert_proved(e)
 
 
 def test_comparison_can_fail(be_entries):

@@ -12,15 +12,29 @@ from tests.barkin_elipe import convergence as CV
 
 @pytest.mark.parametrize("seed", [2, 3, 4])
 def test_truncation_error_falls_like_eps_to_k_plus_1(be_py, seed):
-    """Observed order of the order-k truncation error is k + 1 (within 0.3) for psi, r, p and
-    k = 1..5 (orders 1-3 from the generated kernel, 4-5 from the derivation at N = 5)."""
-    errors = CV.truncation_errors(be_py, seed)
-    orders = CV.observed_orders(errors)
-    for (var, k), slope in orders.items():
-        if var in ("r", "p") and k == 1:      # r1 = p1 = 0: the order-1 error is the order-2 term
-            assert abs(slope - 2) < 0.05, (var, k, slope)    # measured within 0.018
-            continue
-        assert abs(slope - (k + 1)) < 0.3, (var, k, slope, errors[(var, k)])
+    """Observed order of the order-k truncation error is k + 1 for psi, r, p and k = 1..5
+    (orders 1-3 from the generated kernel, 4-5 from the derivation at N = 5), against the
+    40-digit solution of (15).
+
+    Fit: least squares of log(error) on log(eps) over the window eps = 2.5e-4, 5e-4, 1e-3, 2e-3
+    (CV.EPS_SEQUENCE), using only points whose error exceeds 1e3 times its floor
+    (CV.truncation_errors: the Newton stopping test 1e-35 and the kernel's coefficient rounding,
+    known exactly and itself bounded by the kernel test's 1.4e-13); all 4 points must count
+    (measured: the errors are >= 1e5 times their floors).  Threshold: the midpoint between the
+    expected order k + 1 and the order k of a wrong or missing eps^k term (for r, p at k = 1
+    too: r1 = p1 = 0, so the order-1 error is the eps^2 term; a nonzero r1 would give order 1).
+    Measured orders within 0.083 of k + 1 (the eps^(k+2) term), AVX2 and noAVX2 alike."""
+    errors, floors, deviations = CV.truncation_errors(be_py, seed)
+    # the floors carry the kernel's deviation from the derivation: it must be rounding.
+    # bound: model, the stated bound of test_series_kernel_matches_derivation_40_digits (1.4e-13
+    # relative; r1 = p1 = 0 exactly); measured <= 3e-15 here (AVX2)
+    assert all(d <= 1.4e-13 for d in deviations.values()), deviations
+    orders = CV.observed_orders(errors, floors)
+    assert set(orders) == {(v, k) for v in ("psi", "r", "p") for k in range(1, CV.N_MAX + 1)}
+    for (var, k), (slope, n) in orders.items():
+        assert n == len(CV.EPS_SEQUENCE), (var, k, errors[(var, k)], floors[(var, k)])
+        # bound: decision midpoint between k + 1 and k (docstring)
+        assert abs(slope - (k + 1)) < 0.5, (var, k, slope, errors[(var, k)])
 
 
 def _derived_series_mp(psi0, b, coeffs):
@@ -41,8 +55,9 @@ def _derived_series_mp(psi0, b, coeffs):
 
 def test_series_kernel_matches_derivation_40_digits(be_py):
     """Generated double kernel vs 40-digit evaluation of the derived series (same formulas,
-    different code path): relative error <= 1e-13 (measured 3.4e-14; psi_k divides by
-    (dE3/dpsi0)^(2k-1); the random psi0 are generic, |dE3/dpsi0| = O(1))."""
+    different code path: this checks the code generation and the double evaluation, not the
+    derivation): relative error <= 1.4e-13 (psi_k divides by (dE3/dpsi0)^(2k-1); the random psi0
+    are generic, |dE3/dpsi0| = O(1))."""
     rng = np.random.default_rng(7)
     names = be_py.SERIES_COEFFICIENTS
     for _ in range(10):
@@ -53,7 +68,12 @@ def test_series_kernel_matches_derivation_40_digits(be_py):
         labels = [f"{v}{k}" for v in ("psi", "r", "p") for k in range(1, 4)]
         for lab, g in zip(labels, got):
             r = float(ref[lab])
-            assert abs(float(g) - r) <= 1e-13 * max(abs(r), 1e-300) or (r == 0 and g == 0), (lab, g, r)
+            if r == 0:                    # r1 = p1 = 0
+                assert g == 0, (lab, g)   # exact: the kernel's constant 0.0
+                continue
+            # bound: measured 3.4e-14 (AVX-512 machine), 3.41e-14 (AVX2), 3.41e-14 (noAVX2) x 4,
+            # relative (psi3: ~200 operations after CSE, no sharp model)
+            assert abs(float(g) - r) <= 1.4e-13 * abs(r), (lab, g, r)
 
 
 def test_c_series_kernel_equals_numpy(be_py):
@@ -71,6 +91,8 @@ def test_c_series_kernel_equals_numpy(be_py):
         out = np.zeros(9)
         fn(psi0, b, co.ctypes.data_as(dp), out.ctypes.data_as(dp))
         py = np.array([float(x) for x in be_py.series_coefficients_packed(psi0, b, co)])
+        # exact: as in test_kernels.test_c_equals_numpy_all_kernels (one expression, no FMA
+        # contraction, glibc's libm for both)
         assert np.array_equal(out, py)
 
 
@@ -82,7 +104,8 @@ def test_dict_interface(be_py):
     out = be_py.series_coefficients(0.7, 0.25, C, S)
     assert sorted(out) == sorted(["psi1", "psi2", "psi3", "r1", "r2", "r3", "p1", "p2", "p3"])
     assert out["p1"] == 0 and out["r1"] == 0
-    assert out["p2"] == 0.75 and out["r2"] == -0.5         # 3 beta, -2 beta: exact in binary
+    # exact: p2 = 3.0*beta, r2 = -2.0*beta, one product each, exact in binary for beta = 0.25
+    assert out["p2"] == 0.75 and out["r2"] == -0.5
     with pytest.raises(ValueError, match="outside"):
         be_py.series_coefficients(0.7, 0.25, {(9, 1): 1.0}, S)
     with pytest.raises(ValueError, match="does not occur"):

@@ -18,12 +18,16 @@ def test_options_enter_the_hash_and_change_the_kernels(monkeypatch):
     assert dm_build.e_order() == 2 and core_build.input_hash() != base
     monkeypatch.setenv("DM_TAYLOR_ORDER", "5")
     assert dm_build.taylor_order() == 5
-    files = render_kernels([K.gravity_gradient_F1_kernel(2), K.derivative_tensor_kernel(5, 1)],
+    files = render_kernels([K.gravity_gradient_F1_kernel(2)],
                            template_env=template_environment(ROOT / "templates"), module="dm2", prefix="dm_",
                            header_info=dict(title="t", paper="de Moraes", equations="e", derive_step="d", tool_versions="v"))
     py = files["python/dm2.py"]
     assert "e*e" in py and "e^2" in py                    # the e^2 Hansen terms and the doc of the order
-    assert "def derivatives5(" in py and "out[55]" in files["c/dm2.c"]   # 56 fifth derivatives in 4 variables
+    # the order-5 tensor kernel (rendered by the same templates as derivatives3/4, whose output
+    # is tested; rendering its 56 CSE'd outputs would cost ~20 s here): 56 = C(5 + 3, 3) fifth
+    # derivatives in 4 variables
+    k5 = K.derivative_tensor_kernel(5, 1)
+    assert k5.name == "derivatives5" and len(k5.outputs) == 56
     for bad in ("zero", "0", "-1"):
         monkeypatch.setenv("DM_E_ORDER", bad)
         with pytest.raises(SystemExit):

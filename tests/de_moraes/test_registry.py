@@ -4,7 +4,9 @@ the (A.11) comparison finds exactly the documented differences."""
 import pytest
 import sympy as sp
 
-from derive.core.registry import ERRATUM, MATCH, check
+from derive.core.registry import ERRATUM, MATCH
+from tests.registry_support import assert_proved
+
 
 EXPECTED = {
     "dm:L": "typo", "dm:A.8": None, "dm:A.7": None, "dm:A.3": None, "dm:A.10": None, "dm:eq2": None,
@@ -41,7 +43,7 @@ def test_entry(dm_entries, eid):
     else:
         assert e.verdict == ERRATUM and e.category == EXPECTED[eid]
         assert e.explanation
-    check(e)
+    assert_proved(e)
 
 
 def _diffs(number):

@@ -1,15 +1,16 @@
 """Generated kernels against the 50-digit evaluation of the derived expressions.
 
-Error bound asserted: |k - r| / max(|r|, 1e-25 * natural scale) <= 6e-15 (the issue's target
-was 1e-12) for the equilibrium coefficients over the sigma square of all 15 figure cases, at 100
-random points and at the points nearest to the zeros of B2 that the previous, double-only
-form got wrong by 1.3e-11.  Measured (`make accuracy`, 16 x 16 cell-centre grids, 19200
-coefficient values): max 2.0e-15, i.e. a few ulps; on the tests' own points: 2.7e-15 (10 x 10
-grids), 8.9e-16 (random points), 6.9e-16 (near the zeros of B2).  The factors that can cancel
+Error bounds asserted: |k - r| / max(|r|, 1e-25 * natural scale) for the equilibrium
+coefficients (the issue's target was 1e-12), each measured on the tests' own points x 4
+(tests/README.md): over the sigma square of all 15 figure cases (10 x 10 grids) 1.1e-14, at 100
+random points 3.6e-15, and at the points nearest to the zeros of B2 that the previous,
+double-only form got wrong by 1.3e-11, 2.8e-15.  Measured (`make accuracy`, 16 x 16 cell-centre
+grids, 19200 coefficient values): max 2.0e-15, i.e. a few ulps.  The factors that can cancel
 are evaluated in double-double (derive/core/doubledouble.py, kernels.accurate_form).  The
 literal Appendix form loses ~log10(m Re^2/I) digits (10 at Ixx/m = 5e3): its median error there
-is asserted to be worse than 2e-7 (measured >= 7.4e-7), so the cancellation is real.
+is asserted to be worse than 1.8e-7 (measured >= 7.4e-7), so the cancellation is real.
 """
+import mpmath
 import numpy as np
 import pytest
 
@@ -17,24 +18,38 @@ from runtime.wang_gui_xu import constants
 from runtime.wang_gui_xu import reference as ref
 from runtime.wang_gui_xu.accuracy import measure_case
 
-BOUND = 6e-15      # measured 2.7e-15 (figure grids), 8.9e-16 (random), 6.9e-16 (near B2 = 0)
+from .test_runtime_kernels import omega_e_squared_model
+
+# bound: measured 2.7e-15 (AVX-512), 2.7e-15 (AVX2), 2.7e-15 (noAVX2) x 4 (max over the 15 cases)
+BOUND_GRID = 1.1e-14
+# bound: measured 8.9e-16 (AVX-512), 8.9e-16 (AVX2), 8.9e-16 (noAVX2) x 4
+BOUND_RANDOM = 3.6e-15
+# bound: measured 6.9e-16 (AVX-512), 4.1e-16 (AVX2), 4.1e-16 (noAVX2) x 4 (max over the 4 points)
+BOUND_NEAR_B2 = 2.8e-15
+U = 2.0 ** -53          # unit roundoff of IEEE double
 
 
 @pytest.mark.parametrize("fig", sorted(constants.FIGURES))
 def test_equilibrium_coeffs_accurate_and_raw_form_cancels(fig, wgx_py, wgx_c):
     J2, a = constants.FIGURES[fig]
     r = measure_case(J2, a, n_acc=10, n_map=41, py=wgx_py, c=wgx_c)
-    assert r["err_py"] <= BOUND and r["err_c"] <= BOUND, r
+    assert r["err_py"] <= BOUND_GRID and r["err_c"] <= BOUND_GRID, r
     assert r["acc_flips"] == 0, r          # no verdict differs from the 50-digit verdict
     if a == 5e3:
-        assert r["raw_median"] > 2e-7, r   # the printed form cancels catastrophically (measured >= 7.4e-7)
+        # the printed form cancels catastrophically.  bound: measured (a lower bound, so divided
+        # by 4): smallest median over the five Ixx/m = 5e3 cases 7.4e-7 (AVX-512), 8.0e-7 (AVX2),
+        # 8.0e-7 (noAVX2) / 4 = 1.8e-7; the accurate form's errors are 1e-8 times smaller
+        assert r["raw_median"] > 1.8e-7, r
 
 
 def test_c_and_python_kernels_bitwise_equal(wgx_py, wgx_c):
     pts = ref.case_points(0.2, 5e7, 9)
     py = np.array(wgx_py.equilibrium_char_coeffs(*pts))
+    assert pts[0].size == 81
     for i in range(pts[0].size):
         c = wgx_c.equilibrium_char_coeffs(*[float(v[i]) for v in pts])
+        # exact: + - * / only (no libm call) in the same order in both, C built with
+        # -ffp-contract=off: the same correctly rounded operations
         assert list(py[:, i]) == list(c)
 
 
@@ -54,10 +69,16 @@ def test_random_points_100(wgx_py, wgx_c):
         r, sc = ref.reference_coeffs(*p), ref.natural_scales(*p)
         for k in (wgx_py.equilibrium_char_coeffs(*p), wgx_c.equilibrium_char_coeffs(*p)):
             worst = max(worst, *ref.relative_errors(np.ravel(k), r, sc))
-        w_ref = float(ref._lambdas()[1](*[ref.mpmath.mpf(v) for v in p]))
-        assert abs(wgx_c.omega_e_squared(*p) - w_ref) <= 1e-15 * abs(w_ref)
-        assert abs(float(wgx_py.omega_e_squared(*p)) - w_ref) <= 1e-15 * abs(w_ref)
-    assert worst <= BOUND, worst
+        # Eq. (17) as derived, at 50 digits (workdps: the lambdified expression runs at the
+        # current mpmath precision, 15 digits by default)
+        with mpmath.workdps(ref.DPS):
+            w_ref = ref._lambdas()[1](*[mpmath.mpf(v) for v in p])
+            errs = [abs(mpmath.mpf(float(w)) - w_ref) for w in (wgx_c.omega_e_squared(*p), wgx_py.omega_e_squared(*p))]
+        # bound: model omega_e_squared_model (gamma_13 x the sum of the absolute terms, see
+        # test_runtime_kernels); measured <= 2.8e-16 relative, <= 0.18 of the model (AVX2, noAVX2)
+        assert max(errs) <= omega_e_squared_model(*p)
+    # bound: BOUND_RANDOM (measured, above)
+    assert worst <= BOUND_RANDOM, worst
 
 
 # (J2, Ixx/m, index on the 16 x 16 cell-centre grid of ref.case_points): the four worst
@@ -71,6 +92,9 @@ def test_near_zero_of_B2(J2, a, i, wgx_py, wgx_c):
     pts = ref.case_points(J2, a, 16)
     p = tuple(float(v[i]) for v in pts)
     r, sc = ref.reference_coeffs(*p), ref.natural_scales(*p)
-    assert abs(float(r[3])) < 5e-3 * sc[3]           # really near a zero of B2
+    # really near a zero of B2.  bound: the selection criterion of NEAR_B2_ZERO (|B2| within 4e-3
+    # of its natural scale at d669efc; measured 9.8e-5 to 3.9e-3 now), rounded up to 5e-3
+    assert abs(float(r[3])) < 5e-3 * sc[3]
     for k in (wgx_py.equilibrium_char_coeffs(*p), wgx_c.equilibrium_char_coeffs(*p)):
-        assert max(ref.relative_errors(np.ravel(k), r, sc)) <= BOUND
+        # bound: BOUND_NEAR_B2 (measured, above)
+        assert max(ref.relative_errors(np.ravel(k), r, sc)) <= BOUND_NEAR_B2

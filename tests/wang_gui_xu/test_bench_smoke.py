@@ -46,10 +46,20 @@ def test_bench_quick_json(tmp_path):
 
     v = res["verdicts"]
     assert v["n_sub"] == res["config"]["n_eig"] and v["tol_rel"] > 0
-    # measured: 100 % in every run (20 000 and 2 000 points); the criterion is exact up to
-    # points within rounding of a stability boundary, which a random batch does not hit
+    # The eigenvalue verdict (max Re(lambda) <= tol |lambda|_max, tol = 1e-8) is decided far from
+    # its tolerance on both classes of the criterion, so the two cannot disagree by rounding:
+    # bound: measured 2.5e-15 (AVX2), 2.6e-15 (noAVX2) x 4 (rounding of eigvals at stable points)
+    assert v["max_rel_re_where_criterion_stable"] <= 1.1e-14, v
+    # bound: measured 6.26e-3 (AVX2), 6.26e-3 (noAVX2) / 4 (a lower bound: the least unstable
+    # point of the seeded batch; a property of the points, not of rounding)
+    assert v["min_rel_re_where_criterion_unstable"] >= 1.5e-3, v
+    # exact: fractions of agreeing verdicts (counts, no rounding); with the separation above
+    # (<= 1.1e-14 and >= 1.5e-3 around tol = 1e-8) every point agrees (measured 100 % in every run)
     assert v["agreement_c_eigvals"] == 1.0, v
+    # exact: (the same)
     assert v["agreement_numpy_eigvals"] == 1.0, v
+    # exact: the C and numpy kernels run the same + - * / in the same order (no libm call,
+    # -ffp-contract=off), so their verdicts are identical
     assert v["agreement_c_numpy_full"] == 1.0, v
 
     oc = res["op_counts"]

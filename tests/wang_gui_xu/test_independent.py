@@ -74,9 +74,11 @@ def _eq_points(k=12, seed=3):
     return pts
 
 
-#: measured 6e-15 n^2 (the roots of the generated double-precision coefficients by numpy.roots,
-#: against 40-digit eigenvalues); a double root would degrade to ~sqrt(eps), none occurs here
-BOUND_ROOTS = 2e-14
+#: |x_eig - x_root| / n^2 for the roots of the generated double-precision coefficients by
+#: numpy.roots (LAPACK eigenvalues of the companion matrix, OpenBLAS), against 40-digit
+#: eigenvalues; a double root would degrade to ~sqrt(eps), none occurs here
+# bound: measured 6e-15 (AVX-512), 4.5e-15 (AVX2), 4.5e-15 (noAVX2) x 4
+BOUND_ROOTS = 2.4e-14
 
 
 def test_eigenvalues_of_linearised_eom_are_roots_of_generated_polynomial(wgx_py):
@@ -100,6 +102,7 @@ def test_eigenvalues_of_linearised_eom_are_roots_of_generated_polynomial(wgx_py)
             worst.append(abs(expected[k] - xe) / scale)
             expected.pop(k)
         assert not expected
+    assert len(worst) == 12 * 12
     print(f"eigenvalues vs generated polynomial roots: max |x_eig - x_root| / n^2 = {max(worst):.1e}")
     assert max(worst) <= BOUND_ROOTS
 
@@ -107,9 +110,12 @@ def test_eigenvalues_of_linearised_eom_are_roots_of_generated_polynomial(wgx_py)
 # ---- (b) small body, J2 = 0: the map is the classical region except on a thin band -----------
 
 #: band half-width in sigma around the classical boundary; measured: all 12 differing points lie
-#: on the boundary itself (the diagonal sigma_x = sigma_y, distance 0), so any step above the
-#: rounding of sigma (1e-16 suffices) crosses it
-BAND = 1e-12
+#: on the boundary itself (the diagonal sigma_x = sigma_y, distance 0; AVX-512, AVX2, noAVX2)
+# bound: model: a step of BAND moves a point with |sigma| < 1 across a boundary it lies on if it
+# exceeds the rounding of sigma + BAND (half an ulp, <= 2^-54); 1e-15 = 18 of those.  The cell
+# centre nearest to another piece of the boundary is 1.6e-7 from the curve of (45) (5e-3 from the
+# axes), so no point off the diagonal is admitted
+BAND = 1e-15
 
 
 def test_small_body_J2_zero_map_is_classical_region_up_to_thin_band():
@@ -121,4 +127,6 @@ def test_small_body_J2_zero_map_is_classical_region_up_to_thin_band():
         sx, sy = smap.sigma_x[i, j], smap.sigma_y[i, j]
         near = {bool(cl(sx + dx, sy + dy)) for dx in (-BAND, 0, BAND) for dy in (-BAND, 0, BAND)}
         assert len(near) == 2, f"disagreement at ({sx}, {sy}) is not within {BAND} of the boundary"
-    assert len(differ) <= 1e-3 * smap.stable.size     # measured 12 of 40000 (3e-4)
+    # bound: measured 12 of 40000 (AVX-512, AVX2, noAVX2) x 4 (the marginal diagonal Ixx = Iyy,
+    # where the verdict is decided by rounding)
+    assert len(differ) <= 48

@@ -2,7 +2,9 @@
 import pytest
 import sympy as sp
 
-from derive.core.registry import ERRATUM, MATCH, check, find_witness, numeric_difference, symbolically_equal
+from derive.core.registry import ERRATUM, MATCH, check, find_witness, symbolically_equal
+from tests.registry_support import assert_proved
+
 
 WGX_IDS = ["wgx:eq8", "wgx:eq13", "wgx:casimirs", "wgx:eq16", "wgx:eq17", "wgx:eq18", "wgx:eq19",
            "wgx:eq20", "wgx:eq21", "wgx:eq24", "wgx:eq25", "wgx:eq26", "wgx:eq27", "wgx:eq28",
@@ -23,10 +25,7 @@ def test_entry(wgx_entries, eid):
         assert e.verdict == ERRATUM and e.category == EXPECTED_ERRATA[eid]
     else:
         assert e.verdict == MATCH
-    check(e)   # raises on failure; for match: symbolic + 40-digit numeric equality
-    if e.verdict == MATCH:
-        assert symbolically_equal(e, e.printed)
-        assert numeric_difference(e, e.printed) < 1e-38   # measured 0 (both sides to 40 digits)
+    assert_proved(e)   # the build's check: for match, symbolic + 40-digit numeric equality
 
 
 def test_registry_detects_a_wrong_print(wgx_entries):

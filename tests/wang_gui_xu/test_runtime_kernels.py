@@ -6,6 +6,7 @@ no importorskip.  Every expected value names its source: closed form, the paper
 """
 import csv
 
+import mpmath
 import numpy as np
 import pytest
 
@@ -17,6 +18,7 @@ from runtime.wang_gui_xu.orbit import solve_Re
 
 MU, OMEGA, AE = C.GM1, C.OMEGA_E, C.A_E
 FIGS = sorted(C.FIGURES)
+U = 2.0 ** -53          # unit roundoff of IEEE double
 
 
 @pytest.fixture(scope="module")
@@ -42,12 +44,32 @@ def test_python_module_interface(py):
         assert callable(getattr(py, name)), name
 
 
+def omega_e_squared_model(mu, Re, eps, m, Ixx, Iyy, Izz):
+    """Error model of the generated omega_e_squared (+ - * / only, see its source):
+    n2 = mu/(Re Re Re), L2inv = 1/(Re Re m), e = eps/(Re Re),
+    0.5 n2 (3 L2inv (-2 Ixx + Iyy + Izz) + 3 e + 2): the longest path from an input to the result
+    has 13 roundings (3 in n2, 3 in L2inv, 1 for 3 L2inv, 2 in the sum of the moments, 1 product,
+    2 additions, the final product), so |computed - exact| <= gamma_13 times the sum of the
+    absolute values of the expanded terms (Higham, Accuracy and Stability of Numerical
+    Algorithms, ch. 3)."""
+    g13 = 13 * U / (1 - 13 * U)
+    return g13 * (mu / Re**3 + 1.5 * mu * (2 * abs(Ixx) + abs(Iyy) + abs(Izz)) / (m * Re**5)
+                  + 1.5 * mu * abs(eps) / Re**5)
+
+
 def test_omega_e_squared_is_eq17(py):
-    # Closed form, Eq. (17): mu/Re^3 + 3 mu/(2 Re^5) ((-2 Ixx + Iyy + Izz)/m + eps).
+    # Closed form, Eq. (17): mu/Re^3 + 3 mu/(2 Re^5) ((-2 Ixx + Iyy + Izz)/m + eps), at 50 digits.
     Re = np.array([6.5e6, 7.2e6, 4.2e7])
     eps, m, Ixx, Iyy, Izz = C.eps_of_J2(0.2), 2.0, 1e12, 1.3e12, 1.9e12
-    want = MU / Re**3 + 3 * MU / (2 * Re**5) * ((-2 * Ixx + Iyy + Izz) / m + eps)
-    np.testing.assert_allclose(py.omega_e_squared(MU, Re, eps, m, Ixx, Iyy, Izz), want, rtol=5e-16)  # measured 1.6e-16
+    got = py.omega_e_squared(MU, Re, eps, m, Ixx, Iyy, Izz)
+    for i in range(3):
+        with mpmath.workdps(50):
+            mu_, R_, e_, m_, a, b, c = (mpmath.mpf(float(v)) for v in (MU, Re[i], eps, m, Ixx, Iyy, Izz))
+            want = mu_ / R_**3 + 3 * mu_ / (2 * R_**5) * ((-2 * a + b + c) / m_ + e_)
+            err = float(abs(mpmath.mpf(float(got[i])) - want))
+        # bound: model omega_e_squared_model (1.5e-15 relative here); measured <= 2.1e-16
+        # relative, <= 0.14 of the model (AVX2, noAVX2: + - * / only, identical)
+        assert err <= omega_e_squared_model(MU, Re[i], eps, m, Ixx, Iyy, Izz)
 
 
 def test_equilibrium_coeffs_are_coeffs_at_eq17_omega(py):
@@ -60,6 +82,7 @@ def test_equilibrium_coeffs_are_coeffs_at_eq17_omega(py):
     Om = np.sqrt(py.omega_e_squared(MU, Re, eps, 1.0, Ixx, Iyy, Izz))
     a = py.equilibrium_char_coeffs(MU, Re, eps, 1.0, Ixx, Iyy, Izz)
     b = py.char_coeffs(MU, Om, Re, eps, 1.0, Ixx, Iyy, Izz)
+    # bound: measured 7.4e-15 (AVX-512), 7.4e-15 (AVX2), 7.4e-15 (noAVX2) x 4
     np.testing.assert_allclose(np.array(a, float), np.array(b, float), rtol=3e-14)
 
 
@@ -94,8 +117,9 @@ def test_classical_region_eq45(py):
 
 
 def test_c_scalar_functions_match_python(py, ck):
-    # Independent implementation of the same formulas (numpy vs C), generated from the same
-    # expressions in the same operation order: measured bitwise equal at all 50 points for
+    # The same formulas printed in two languages (numpy vs C) from the same expressions in the
+    # same operation order (a check of the printers and the C build, not of the derivation,
+    # which is checked against independent references elsewhere): bitwise equal at all 50 points for
     # omega_e_squared, char_coeffs (Appendix form, Omega free, compared at an Omega away from
     # the equilibrium, 1.3 x Keplerian, where its terms do not cancel) and
     # equilibrium_char_coeffs (derive/wang_gui_xu/kernels.py, double-double factors), so
@@ -111,12 +135,16 @@ def test_c_scalar_functions_match_python(py, ck):
         eps = C.eps_of_J2(J2)
         Re = float(solve_Re(MU, OMEGA, eps, 2.0, Ixx, Iyy, Izz))
         args = (MU, Re, eps, 2.0, Ixx, Iyy, Izz)
+        # exact: the generated C and numpy kernels are + - * / only (no libm call), in the same
+        # order, compiled with -ffp-contract=off (no FMA): the same correctly rounded operations
         assert ck.omega_e_squared(*args) == float(py.omega_e_squared(*args))
         Om = 1.3 * np.sqrt(MU / Re**3)
-        np.testing.assert_allclose(ck.char_coeffs(MU, Om, *args[1:]),
-                                   np.array(py.char_coeffs(MU, Om, *args[1:]), float), rtol=0)
-        np.testing.assert_allclose(ck.equilibrium_char_coeffs(*args),
-                                   np.array(py.equilibrium_char_coeffs(*args), float), rtol=0)
+        # exact: (the same reason)
+        np.testing.assert_array_equal(ck.char_coeffs(MU, Om, *args[1:]),
+                                      np.array(py.char_coeffs(MU, Om, *args[1:]), float))
+        # exact: (the same reason)
+        np.testing.assert_array_equal(ck.equilibrium_char_coeffs(*args),
+                                      np.array(py.equilibrium_char_coeffs(*args), float))
         assert ck.linearly_stable(*args) == bool(py.linearly_stable(*args))
         assert ck.linearly_stable_n(*args).item() == ck.linearly_stable(*args)
 
@@ -129,8 +157,11 @@ def maps41(py):
 
 
 def test_stable_fraction_in_unit_interval(maps41):
+    assert sorted(maps41) == FIGS
     for fig, m in maps41.items():
+        # bound: closed form, fractions of counts lie in [0, 1]
         assert 0.0 <= m.stable_fraction <= 1.0, fig
+        # bound: (the same closed form)
         assert 0.0 <= m.classical_fraction <= 1.0 and 0.0 <= m.agreement_with_classical <= 1.0
         assert m.counts["physical"] == 41 * 41      # inertia.py: open square all physical
         assert m.counts["no_root"] == 0             # K >= -Ixx/m + eps > K_crit for (41), (43)
@@ -153,6 +184,7 @@ def test_nonphysical_never_stable_nor_evaluated(py):
             return py.linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz)
 
     for J2, a in ((0.5, 5e11), (0.0, 5e3)):
+        seen.clear()                             # each case must call the kernel itself
         m = stability_map(J2, a, n=41, backend=Spy(), sigma_range=(-1.6, 1.6))
         assert (~m.physical).sum() > 0
         assert not (m.stable & ~m.physical).any()
@@ -164,6 +196,7 @@ def test_c_and_python_maps_identical_41(maps41, ck):
     # lines sigma_x = 0 (Izz = Iyy), sigma_y = 0 (Izz = Ixx), sigma_x = sigma_y (Ixx = Iyy),
     # which odd cell-centre grids contain, are marginal: a mismatch there means the two
     # kernels round differently; the message says where.
+    assert sum(m.counts["stable"] for m in maps41.values()) > 0        # not all-False maps
     for fig, mp_ in maps41.items():
         mc = stability_map(*C.FIGURES[fig], n=41, backend=ck)
         bad = mp_.stable != mc.stable
@@ -216,6 +249,8 @@ def test_paper_b_c_small_bodies_lagrange_exact(maps81):
         sel = (m.sigma_x > 0) & (m.sigma_y > 0) & (m.sigma_x != m.sigma_y)
         agree = np.mean(m.stable[sel] == m.lagrange[sel])
         print(f"fig {fig}: agreement with the Lagrange region {agree:.6f}")
+        assert m.lagrange[sel].any()             # not vacuous: the region is there to agree with
+        # exact: a fraction of agreeing verdicts (counts, no rounding): every point agrees
         assert agree == 1.0, (fig, agree)
 
 
@@ -249,13 +284,19 @@ def test_paper_b_figure14_debra_delp_reduced(maps81):
 # ---------------------------------------------------------------- figures CLI
 
 def test_figures_cli_smoke_and_deterministic(tmp_path, capsys):
+    """All figures, the overview and the table; a second run of two figures gives the same bytes
+    (deterministic PNG writer: runtime.figure_style)."""
     from runtime.wang_gui_xu.figures import main
-    for d in ("a", "b"):
-        assert main(["--out", str(tmp_path / d), "--n", "15", "--n-fine", "101"]) == 0
+    assert main(["--out", str(tmp_path / "a"), "--n", "15", "--n-fine", "101"]) == 0
+    assert main(["--out", str(tmp_path / "b"), "--n", "15", "--n-fine", "101", "--figures", "17", "3"]) == 0
     names = sorted(p.name for p in (tmp_path / "a").iterdir())
     assert names == sorted([f"fig{f:02d}.png" for f in FIGS] + ["overview.png", "stable_fraction.csv"])
-    for name in names:
+    assert sorted(p.name for p in (tmp_path / "b").iterdir()) == ["fig03.png", "fig17.png", "stable_fraction.csv"]
+    for name in ("fig03.png", "fig17.png"):
         assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
+    rows_b = list(csv.DictReader(open(tmp_path / "b" / "stable_fraction.csv")))
+    rows_a = {r["figure"]: r for r in csv.DictReader(open(tmp_path / "a" / "stable_fraction.csv"))}
+    assert [r["figure"] for r in rows_b] == ["3", "17"] and all(r == rows_a[r["figure"]] for r in rows_b)
     rows = list(csv.DictReader(open(tmp_path / "a" / "stable_fraction.csv")))
     assert [int(r["figure"]) for r in rows] == FIGS
     assert all(0 <= float(r["stable_fraction"]) <= 1 for r in rows)
