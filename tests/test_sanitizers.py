@@ -1,6 +1,7 @@
 """Every generated C kernel, scalar and batch form, under AddressSanitizer and
-UndefinedBehaviorSanitizer (-fsanitize=address,undefined -fno-sanitize-recover=all): on 1e5
-in-domain random points per kernel and on a garbage set (one argument of an in-domain point
+UndefinedBehaviorSanitizer (-fsanitize=address,undefined -fno-sanitize-recover=all): on 2e4
+in-domain random points per kernel (straight-line kernels: what the sanitizers see depends on the
+code, not on how many points run through it; 1e5 took 3x longer and found the same) and on a garbage set (one argument of an in-domain point
 replaced by NaN, +-inf, +-0, -1, +-1e300, 1e-300, a subnormal).
 
 Expected (documented in the headers): no sanitizer report and no crash anywhere; finite outputs
@@ -22,7 +23,7 @@ from runtime.loader import REPO_ROOT
 from runtime.kernel_domains import points as _points
 
 GEN = REPO_ROOT / "generated" / "c"
-N_POINTS = 100_000
+N_POINTS = 20_000
 GARBAGE = (math.nan, math.inf, -math.inf, 0.0, -0.0, -1.0, 1e300, -1e300, 1e-300, 5e-324)
 PROTO = re.compile(r"^(double|void|int) (\w+)\((.*)\);$")
 

@@ -156,7 +156,7 @@ def generate(progress, workers=MAX_WORKERS):
 
 
 #: rough derive time per paper [s] on the reference machine: the scheduling order of generate()
-EXPECTED_SECONDS = {"barkin_elipe": 28, "de_moraes": 26, "wang_gui_xu": 17}
+EXPECTED_SECONDS = {"de_moraes": 39, "wang_gui_xu": 28, "barkin_elipe": 22}
 
 
 def write_tree(files, out_dir, versions, root=ROOT):

@@ -26,8 +26,21 @@ from sympy.printing.pycode import PythonCodePrinter
 MAX_UNROLLED_POWER = 16
 
 
+#: Term order of each Add printed, shared by every printer instance of a run: the C, numpy and
+#: scalar printers print the same expressions, and SymPy's canonical ordering (as_ordered_terms:
+#: a sort key per term, evaluating each coefficient numerically) is most of the printing time.
+_TERM_ORDER = {}
+
+
 class _KernelPrinterMixin:
-    """Shared printing rules: powers, rationals, pi."""
+    """Shared printing rules: powers, rationals, pi; the memoised term order."""
+
+    def _as_ordered_terms(self, expr, order=None):
+        key = (expr, order or self.order)
+        hit = _TERM_ORDER.get(key)
+        if hit is None:
+            hit = _TERM_ORDER[key] = super()._as_ordered_terms(expr, order)
+        return list(hit)
 
     def _print_Pow(self, expr):
         base, exp = expr.base, expr.exp

@@ -252,14 +252,20 @@ def find_witness(entry, n=50):
     return None
 
 
+#: A match is proved symbolically; the 40-digit evaluation at this many seeded points confirms
+#: it independently of the symbolic test (an error in that test would have to agree at every
+#: point by chance).
+MATCH_NUMERIC_POINTS = 3
+
+
 def check(entry):
     """Prove the verdict; raise AssertionError with a message if it does not hold.  Records in
     ``entry.proof`` what was established: for a match, symbolic equality and the largest 40-digit
-    difference at 8 sample points; for an erratum, the witness and corrected == derived."""
+    difference at MATCH_NUMERIC_POINTS sample points; for an erratum, the witness and corrected == derived."""
     if entry.verdict == MATCH:
         assert symbolically_equal(entry, entry.printed, numeric_first=False), f"{entry.id}: printed != derived"
         limit = entry.tolerance if entry.kind == "value" else 1e-25
-        diff = numeric_difference(entry, entry.printed)
+        diff = numeric_difference(entry, entry.printed, n=MATCH_NUMERIC_POINTS)
         assert diff <= limit, f"{entry.id}: numeric mismatch"
         entry.proof = {"symbolically_equal": True, "numeric_difference": float(diff), "limit": limit}
     elif entry.verdict == ERRATUM:

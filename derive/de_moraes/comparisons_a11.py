@@ -178,7 +178,9 @@ def _argument_text(k):
     return s or "0"
 
 
+@functools.lru_cache(maxsize=None)
 def _coefficient_text(c):
+    """Factored text of a ring coefficient (cached: the report's tables repeat coefficients)."""
     return sp.sstr(sp.factor(FT.to_expr(c, trig=False))) if c != 0 else "0"
 
 

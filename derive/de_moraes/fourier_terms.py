@@ -126,7 +126,7 @@ def to_expr(c, trig=True):
     if not hasattr(c, "ring"):
         return sp.S.Zero if c == 0 else sp.sympify(c)
     e = c.as_expr()
-    return e.subs(TRIG_OF) if trig else e
+    return e.xreplace(TRIG_OF) if trig else e      # symbols -> cos/sin: one structural pass
 
 
 def as_expression(terms, small=None, trig=True):
