@@ -306,7 +306,9 @@ def section5_entries(progress):
     U = harmonics.force_function(6)
     Urr, Urp, Upp = sp.diff(U, rho, 2), sp.diff(U, rho, psi), sp.diff(U, psi, 2)
     pr21 = PR.eq21(Urr, Urp, Upp)
-    corr21 = (mu * P_psi ** 2 / I ** 2 * (3 * mu * rho ** 2 - I) / (mu * rho ** 2 + I) - Urr, -Urp, -Upp)
+    # the documented repair of the printed A11: m -> mu, and the lost factor 1/(mu rho^2 + I) on
+    # its first term (A12, A22 as printed)
+    corr21 = (((pr21[0] + Urr).subs(m, mu)) / (mu * rho ** 2 + I) - Urr, pr21[1], pr21[2])
     out.append(Entry(
         "be:eq21", "(21): A11, A12, A22", [A11, A12, A22], list(pr21), verdict=ERRATUM, category="typo",
         corrected=list(corr21), assumptions="on f = 0; harmonics 3..6",
@@ -333,7 +335,8 @@ def section5_entries(progress):
     printed_lhs = sp.expand(pr23["first_lhs"].subs(rho, a).subs(G, mu * n ** 2 * a ** 3 / (m * m0)))
     out.append(Entry(
         "be:eq23-first", "(23): A11 at eps = 0", lim11, printed_lhs, verdict=ERRATUM, category="typo",
-        corrected=sp.expand((3 * mu * n ** 2 - 2 * G * m * m0 / rho ** 3).subs(rho, a).subs(G, mu * n ** 2 * a ** 3 / (m * m0))),
+        # the documented repair: the Kepler term of U_rhorho is 2 G m m0/rho^3 (G -> 2 G in the print)
+        corrected=sp.expand(pr23["first_lhs"].subs(G, 2 * G).subs(rho, a).subs(G, mu * n ** 2 * a ** 3 / (m * m0))),
         assumptions="rho = a, P_psi = I n, G m m0 = mu n^2 a^3",
         explanation=("Printed '3 mu n^2 - G m m0/rho^3 = mu n^2': the left side is 2 mu n^2. The Kepler "
                      "term of U_rhorho is 2 G m m0/rho^3 (the second derivative of 1/rho), so "
@@ -393,8 +396,12 @@ def entries(progress):
 def structural_entries():
     """(3), (4), (13), (17), (18), (20), (24)."""
     out = []
-    T, vel = PR.kinetic_energy()
     th, nu_, Pth, Pnu = PR.theta_, PR.nu_, PR.P_theta, PR.P_nu
+    T, vel = UN.kinetic_energy(th, nu_)
+    Tp, velp = PR.kinetic_energy()
+    out.append(Entry("be:T", "Section 2: kinetic energy T = mu/2 (rhodot^2 + rho^2 thetadot^2) + I/2 nudot^2",
+                     T, Tp.xreplace(dict(zip(velp, vel))),
+                     assumptions="two bodies about their barycentre, mu = m m0/(m + m0), planar rotation nu"))
     Prho = UN.P_rho
     # Legendre transform of T (the potential part -U(rho, nu - theta) is velocity-free)
     moms = [sp.diff(T, v) for v in vel]
@@ -441,7 +448,7 @@ def structural_entries():
     A11s, A12s, A22s = sp.symbols("A11 A12 A22", real=True)
     M = sp.Matrix([[A11s, A12s], [A12s, A22s]])
     out.append(Entry("be:eq20", "(20): positive definiteness of the quadratic form (leading minors)",
-                     [sp.Gt(M[0, 0], 0), sp.Gt(M.det(), 0)], [sp.Gt(A11s, 0), sp.Gt(A11s * A22s - A12s ** 2, 0)],
+                     [sp.Gt(M[0, 0], 0), sp.Gt(M.det(), 0)], PR.eq20(A11s, A12s, A22s),
                      kind="relations"))
     # (24): third harmonics zero; h divided by eps
     fo = UN.fgh_by_order(6)

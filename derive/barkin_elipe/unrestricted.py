@@ -28,6 +28,28 @@ from .symbols import D, E, p_k, psi_k, r_k
 from .symbols import G, I, P_omega, P_psi, P_rho, R, a, beta, eps, m, m0, mu, n, p, psi, r, rho
 
 
+def kinetic_energy(theta, nu):
+    """T of the planar problem from the motion of the two bodies, and the velocity symbols.
+
+    Planet (point mass m0) at r0 and satellite (mass m, moment I about the orbit normal) at r1,
+    barycentre at rest: r0 = -m/(m0 + m) x, r1 = m0/(m0 + m) x with the relative position
+    x = rho (cos theta, sin theta); the satellite turns by the angle nu.  T = m0/2 |r0'|^2 +
+    m/2 |r1'|^2 + I/2 nu'^2 = mu/2 |x'|^2 + I/2 nu'^2, mu = m m0/(m + m0) (checked below, not
+    assumed).  Returns (T in the velocity symbols rhodot, thetadot, nudot; those symbols)."""
+    t = sp.Symbol("t", real=True)
+    rho_t, th_t, nu_t = (sp.Function(nm)(t) for nm in ("rho_t", "theta_t", "nu_t"))
+    x = sp.Matrix([rho_t * sp.cos(th_t), rho_t * sp.sin(th_t)])
+    r0, r1 = -m / (m0 + m) * x, m0 / (m0 + m) * x
+    T = (m0 * r0.diff(t).dot(r0.diff(t)) + m * r1.diff(t).dot(r1.diff(t)) + I * nu_t.diff(t) ** 2) / 2
+    rd, td, nd = sp.symbols("rhodot thetadot nudot", real=True)
+    T = T.subs({rho_t.diff(t): rd, th_t.diff(t): td, nu_t.diff(t): nd}).subs({rho_t: rho, th_t: theta, nu_t: nu})
+    T = sp.simplify(sp.trigsimp(sp.expand(T)).subs(m * m0 / (m + m0), mu))
+    reduced = sp.simplify(T - (mu / 2 * (rd ** 2 + rho ** 2 * td ** 2) + I / 2 * nd ** 2)).subs(mu, m * m0 / (m + m0))
+    if sp.simplify(reduced) != 0:
+        raise AssertionError(f"two-body kinetic energy is not mu/2 |x'|^2 + I/2 nu'^2: {reduced}")
+    return mu / 2 * (rd ** 2 + rho ** 2 * td ** 2) + I / 2 * nd ** 2, (rd, td, nd)
+
+
 def hamiltonian(n_max, W=None):
     """Eq. (4) with U from harmonics (3..n_max), plus an undetermined remainder W(rho, psi)."""
     U = harmonics.force_function(n_max)

@@ -13,6 +13,7 @@ rounding of the print).
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
 import random
@@ -41,6 +42,10 @@ class Entry:
     transform: Optional[Callable] = None   # applied to each side before comparing
     witness: Optional[dict] = None    # filled by `check`
     proof: Optional[dict] = None      # filled by `check`: what it established (see `check`)
+    derived_from_print: str = ""      # a consistency check of the print (its derived side is
+                                      # computed from printed values): what is checked, and why
+    corrected_from: str = ""          # erratum whose correction is not built from the print by
+                                      # the documented repair: how it is built instead
     prepared: dict = dataclasses.field(default_factory=dict, repr=False, compare=False)
                                       # cache of `_prepare`, keyed by (object, transform)
     details: str = ""                 # extra markdown for the report (e.g. term tables)
@@ -258,10 +263,32 @@ def find_witness(entry, n=50):
 MATCH_NUMERIC_POINTS = 3
 
 
+_CHECKS_ENABLED = [True]
+
+
+@contextlib.contextmanager
+def checks_disabled():
+    """Within the block ``check`` returns the entry unchecked: for builds whose sides are not
+    meant to agree (the provenance guard's perturbed build, derive/core/provenance.py)."""
+    _CHECKS_ENABLED.append(False)
+    try:
+        yield
+    finally:
+        _CHECKS_ENABLED.pop()
+
+
+def checks_enabled() -> bool:
+    """False inside ``checks_disabled``: comparison code that asserts its own consistency (a
+    documented category against the verdict found) skips those assertions too."""
+    return _CHECKS_ENABLED[-1]
+
+
 def check(entry):
     """Prove the verdict; raise AssertionError with a message if it does not hold.  Records in
     ``entry.proof`` what was established: for a match, symbolic equality and the largest 40-digit
     difference at MATCH_NUMERIC_POINTS sample points; for an erratum, the witness and corrected == derived."""
+    if not _CHECKS_ENABLED[-1]:
+        return entry
     if entry.verdict == MATCH:
         assert symbolically_equal(entry, entry.printed, numeric_first=False), f"{entry.id}: printed != derived"
         limit = entry.tolerance if entry.kind == "value" else 1e-25

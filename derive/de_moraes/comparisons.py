@@ -94,20 +94,24 @@ def section2_entries():
     # (A.12)-(A.14): theta2 = L3/L2 = cos II2 and L1/L2 = cos J2 from the geometry
     Ls = (geometry.equatorial_to_body().T * lb)
     out.append(Entry("dm:A.13-A.14", "(A.13), (A.14): L3/L2 = cos II2, L1/L2 = cos J2 (projections of L2)",
-                     [sp.simplify(Ls[2] / L2), sp.simplify(lb[2] / L2)], [sp.cos(II2), sp.cos(J2)],
+                     [sp.simplify(Ls[2] / L2), sp.simplify(lb[2] / L2)],
+                     [PR.eqA12_A14()["theta2_angle"], PR.eqA12_A14()["L1/L2"]],
                      assumptions="Andoyer attitude of symbols.py"))
     # l1 cyclic
     cos2l1, wh2 = HM.l1_dependence()
     out.append(Entry(
         "dm:l1-cyclic", "Section 2: 'A ~ B ... the Hamiltonian does not depend upon l1'",
-        [cos2l1, wh2], [0, 0], verdict=ERRATUM, category="genuine", corrected=[cos2l1, wh2],
+        [cos2l1, wh2], [0, 0], verdict=ERRATUM, category="genuine",
+        corrected=[(1 / B - 1 / A) * (L2 ** 2 - L1 ** 2) / 4, (A - B) / 4],
+        corrected_from="the dependence stated in the explanation, typed there and here (the print, 'does not "
+                       "depend upon l1', has nothing to repair)",
         assumptions="F = F0 + F1: the coefficient of cos 2 l1 in (A.7) and the weight of h2 (which holds l1)",
         domain={**POS, L1: (0.1, 0.4), L2: (0.5, 1)},
         explanation=("l1 enters F0 through (1/4)(1/B - 1/A)(L2^2 - L1^2) cos 2 l1 and F1 through the (A - B)/4 h2 "
                      "part (derived; A.11 does not print it): l1 is cyclic if and only if A = B. 'A close to B' "
                      "makes these terms small, not zero; the reduction of Section 3 to (l2, L2, l3, L3) is exact "
-                     "only for A = B, yet Tables 4, 6, 7 (A != B) use it. The documented correction states the "
-                     "dependence (it equals the derivation).")))
+                     "only for A = B, yet Tables 4, 6, 7 (A != B) use it. The correction states the dependence "
+                     "(1/4)(1/B - 1/A)(L2^2 - L1^2) cos 2 l1 and (A - B)/4 h2; it must equal the derivation.")))
     return out
 
 
@@ -129,7 +133,9 @@ def section3_6_entries():
     Nm = PR.eq14_N(r1, r2)
     out.append(Entry("dm:eq15", "(13)-(15): D = Gamma N with R = Gamma^T J Gamma of (13) and N of (14) satisfies D^T J D = J",
                      Nm.T * PR.eq13_R(r1, r2) * Nm, Jm, assumptions="r1, r2 > 0 (for r < 0 sqrt r is imaginary; "
-                     "the real construction of runtime/normal_form.py swaps the columns instead)"))
+                     "the real construction of runtime/normal_form.py swaps the columns instead)",
+                     derived_from_print="the printed (13) and (14) must combine into a symplectic D (15): a "
+                                        "consistency check of the print; runtime/normal_form.py builds its own D"))
     # (17)/(34)/(39): H2 = sum nu (q^2 + p^2), nu = omega/2
     w1, w2 = sp.symbols("omega1 omega2", positive=True)
     q1, p1, q2, p2 = sp.symbols("q1 p1 q2 p2", real=True)
@@ -151,22 +157,31 @@ def section3_6_entries():
                      assumptions="the real normal variables after Step IV; lambda_i = i omega_i",
                      explanation="The same slip as (17): upsilon_i = lambda_i/2 is imaginary; it must be omega_i/2."))
     # (18)-(19) and canonicity of the complexification
-    Cm = PR.eq18_matrix()
-    out.append(Entry("dm:eq19", "(19): the inverse of the complexification (18)", Cm.inv(), PR.eq19_matrix()))
-    out.append(Entry("dm:eq18", "(18) is canonical with valence 1: C^T J2 C = J2 (dq ^ dp = dx ^ dy)",
-                     Cm.T * sp.Matrix([[0, 1], [-1, 0]]) * Cm, sp.Matrix([[0, 1], [-1, 0]])))
+    # the complexification the normaliser uses (derive.core.lie_series; its canonicity, valence 1,
+    # is tested in tests/test_normal_form.py) against the printed (18) and its inverse (19)
+    Cm = sp.Matrix(LS.complexification_matrix(1, i_unit=sp.I, r=1 / sp.sqrt(2)))
+    Cinv = sp.Matrix(LS.decomplexification_matrix(1, i_unit=sp.I, r=1 / sp.sqrt(2)))
+    if sp.simplify(Cinv * Cm - sp.eye(2)) != sp.zeros(2) or \
+            sp.simplify(Cm.T * sp.Matrix([[0, 1], [-1, 0]]) * Cm - sp.Matrix([[0, 1], [-1, 0]])) != sp.zeros(2):
+        raise AssertionError("lie_series complexification is not canonical with its inverse")
+    out.append(Entry("dm:eq19", "(19): the inverse of the complexification (18)", Cinv, PR.eq19_matrix(),
+                     assumptions="the normaliser's decomplexification (lie_series), checked to invert (18)"))
+    out.append(Entry("dm:eq18", "(18): the complexification q = (x + i y)/sqrt 2, p = (i x + y)/sqrt 2, canonical "
+                     "with valence 1 (C^T J2 C = J2)", Cm, PR.eq18_matrix(),
+                     assumptions="the normaliser's complexification (lie_series), checked canonical"))
     # (20): HC2 from H2 by (18)
     x1, y1, x2, y2 = sp.symbols("x1 y1 x2 y2")
     sub = {q1: (x1 + sp.I * y1) / sp.sqrt(2), p1: (sp.I * x1 + y1) / sp.sqrt(2),
            q2: (x2 + sp.I * y2) / sp.sqrt(2), p2: (sp.I * x2 + y2) / sp.sqrt(2)}
+    HC2_derived = sp.expand(H2_derived.subs(sub))
     out.append(Entry("dm:eq20", "(20): HC2 = sum lambda_i x_i y_i, from H2 = sum omega_i/2 (q^2 + p^2) by (18)",
-                     sp.expand(H2_derived.subs(sub)), PR.eq20_HC2([sp.I * w1, sp.I * w2], [x1, x2], [y1, y2]),
+                     HC2_derived, PR.eq20_HC2([sp.I * w1, sp.I * w2], [x1, x2], [y1, y2]),
                      assumptions="lambda_i = i omega_i"))
-    # (37)
+    # (37); the documented repair: i lambda_k -> lambda_k, i.e. (37) evaluated at lambda_k / i
     out.append(Entry("dm:eq37", "(37): H2new = i lambda1 x p_x + i lambda2 y p_y",
-                     PR.eq20_HC2([sp.I * w1, sp.I * w2], [x1, x2], [y1, y2]),
+                     HC2_derived,
                      PR.eq37_H2new([sp.I * w1, sp.I * w2], x1, y1, x2, y2), verdict=ERRATUM, category="typo",
-                     corrected=PR.eq20_HC2([sp.I * w1, sp.I * w2], [x1, x2], [y1, y2]),
+                     corrected=sp.expand(PR.eq37_H2new([sp.I * w1 / sp.I, sp.I * w2 / sp.I], x1, y1, x2, y2)),
                      domain={w1: (0.5, 2), w2: (0.5, 2)}, assumptions="lambda_i = i omega_i; (x, p_x) = (x1, y1)",
                      explanation=("(37) writes i lambda_k where (20) and the derivation have lambda_k: with lambda_k = "
                                   "i omega_k, i lambda_k x p_x = -omega_k x p_x is not the complexified H2. The "
@@ -204,10 +219,19 @@ def section3_6_entries():
     # (22)/(26): the normal form in the actions has coefficients
     I1, I2 = sp.symbols("Im1 Im2")
     c20, c11, c02 = sp.symbols("c20 c11 c02")
+    # derived: the structure of the derived normal form (quartic_normal_form, generic H3, H4) in
+    # I_k = x_k y_k: its H2 coefficients, and a symbol c_{m1 m2} for each resonant quartic monomial
+    # whose derived coefficient is not zero
+    nf = NF.quartic_normal_form()
+    al = {NF.alpha1: w1, NF.alpha2: w2}
+    cs = {(2, 2, 0, 0): c20 * I1 ** 2, (1, 1, 1, 1): c11 * I1 * I2, (0, 0, 2, 2): c02 * I2 ** 2}
+    nf_structure = (nf["H2c"][(1, 1, 0, 0)].xreplace(al) * I1 + nf["H2c"][(0, 0, 1, 1)].xreplace(al) * I2
+                    + sum(term for e, term in cs.items() if sp.expand(nf["resonant"][e]) != 0))
+    printed22 = PR.eq22_normal_form([sp.I * w1, sp.I * w2], I1, I2, order=4)
     out.append(Entry("dm:eq22", "(22) = (26): H_new = lambda1 I1 + lambda2 I2 + sum_{m1+m2>2} I1^m1 I2^m2 (to degree 4)",
-                     sp.I * w1 * I1 + sp.I * w2 * I2 + c20 * I1 ** 2 + c11 * I1 * I2 + c02 * I2 ** 2,
-                     PR.eq22_normal_form([sp.I * w1, sp.I * w2], I1, I2, order=4), verdict=ERRATUM, category="typo",
-                     corrected=sp.I * w1 * I1 + sp.I * w2 * I2 + c20 * I1 ** 2 + c11 * I1 * I2 + c02 * I2 ** 2,
+                     nf_structure, printed22, verdict=ERRATUM, category="typo",
+                     # the documented repair: the sum starts at m1 + m2 = 2 and every term has its coefficient
+                     corrected=printed22 + c20 * I1 ** 2 + c11 * I1 * I2 + c02 * I2 ** 2,
                      domain={w1: (0.5, 2), w2: (0.5, 2)},
                      assumptions="I_k = x_k y_k (the paper's fraktur I); degree 4 = I1^2, I1 I2, I2^2",
                      explanation=("As printed the sum has no coefficients and starts at m1 + m2 > 2: it would have no "
@@ -224,7 +248,9 @@ def section3_6_entries():
     out.append(Entry(
         "dm:eq38", "(38): G3 (its frequency divisors; the printed G3 is garbled)",
         [sp.Mul(*div)], [sp.Mul(*printed_set)], verdict=ERRATUM, category="OCR",
-        corrected=[sp.Mul(*div)], domain={NF.alpha1: (0.5, 2), NF.alpha2: (2.1, 3)},
+        # the documented repair: the divisors 3 omega1, 3 omega2, omega1 + 2 omega2 added to the legible ones
+        corrected=[sp.Mul(*printed_set) * 3 * NF.alpha1 * 3 * NF.alpha2 * (NF.alpha1 + 2 * NF.alpha2)],
+        domain={NF.alpha1: (0.5, 2), NF.alpha2: (2.1, 3)},
         assumptions="divisors of the 20 cubic monomials (divided by i, up to sign) for alpha = signed frequencies",
         explanation=("What can be read: G3 = (1/12){120 + sqrt 2 [...]} with the divisors omega1, omega1 - 2 omega2, "
                      "omega2, omega2 - 2 omega1 and twice omega2 + 2 omega1, and complex numerical coefficients "
@@ -327,11 +353,15 @@ def section7_entries():
                          [ev["A_over_B"], ev["A_over_C"]], [tab.A_over_B, tab.A_over_C], kind="value", tolerance=5e-6,
                          verdict="match" if ratios_ok else ERRATUM, category="" if ratios_ok else "typo",
                          corrected=None if ratios_ok else [round(ev["A_over_B"], 5), tab.A_over_C],
+                         corrected_from="" if ratios_ok else "A/B recomputed from the printed A and B and rounded as "
+                                                             "printed (a ratio of two printed values)",
                          explanation="" if ratios_ok else (
                              f"A/B = {tab.A:g}/{tab.B:g} = {ev['A_over_B']:.6g}, printed {tab.A_over_B} (transposed digits); "
                              f"A/C agrees.")))
         out.append(Entry(f"dm:T{n}.L2", f"Table {n}: L2 equals that of the stable point of Table {tab.of_table}",
-                         [ev["L2_source"]], [tab.L2], kind="value", tolerance=5e-6))
+                         [ev["L2_source"]], [tab.L2], kind="value", tolerance=5e-6,
+                         derived_from_print=f"two printed tables against each other: Table {n} and the stable point "
+                                            f"of Table {tab.of_table}"))
         jd = ev["J2_from_source_deg"]
         out.append(Entry(
             f"dm:T{n}.J2", f"Table {n}: cos J2 against L1/L2 of the stable point of Table {tab.of_table}",

@@ -17,7 +17,7 @@ import functools
 
 import sympy as sp
 
-from ..core.registry import ERRATUM, MATCH, Entry
+from ..core.registry import ERRATUM, MATCH, Entry, checks_enabled
 from ..printed import de_moraes as PR
 from . import fourier_terms as FT
 from . import geometry, potential
@@ -259,10 +259,12 @@ def entries():
                   verdict=verdict, explanation="" if verdict == MATCH else why,
                   category="" if verdict == MATCH else category,
                   corrected=None if verdict == MATCH or not derived else _vector(corrected, keys),
+                  corrected_from="the reconstructed (A.11) of RECONSTRUCTED (typed in the paper's notation, "
+                                 "REPORT '(A.11) reconstructed'), restricted to the group's families",
                   domain=_DOMAIN, details=_details(line, diffs), exact_form=True)
-        if verdict == MATCH and category != "match":
+        if checks_enabled() and verdict == MATCH and category != "match":
             raise AssertionError(f"A.11 group {line.number} agrees but is documented as {category}")
-        if verdict == ERRATUM and category == "match":
+        if checks_enabled() and verdict == ERRATUM and category == "match":
             raise AssertionError(f"A.11 group {line.number} differs but is documented as agreeing")
         out.append(e)
     # the lost secular family and the lost h2
@@ -303,7 +305,8 @@ def entries():
                      explanation=(f"Of the {len(D)} derived cosine terms of h1 (e^0 and e^1), {n_agree} are printed "
                                   f"correctly; the groups below say what differs and why.  The reconstruction "
                                   f"(groups 1-2 ... 16 and the lost group 2a) equals the derived h1 term for term."),
-                     corrected=_vector(allr, keys), domain=_DOMAIN, exact_form=True))
+                     corrected=_vector(allr, keys), domain=_DOMAIN, exact_form=True,
+                     corrected_from="the reconstructed (A.11) of RECONSTRUCTED, all groups (typed in the paper's notation)"))
     return out
 
 

@@ -331,6 +331,11 @@ def sec52():
 
 # ------------------------------------------------------------------- Section 5.1: stability
 
+def eq20(A11, A12, A22):
+    """(20): the quadratic form is positive definite: A11 > 0, A11 A22 - A12^2 > 0."""
+    return [sp.Gt(A11, 0), sp.Gt(A11 * A22 - A12 ** 2, 0)]
+
+
 def eq21(Urr, Urpsi, Upsipsi):
     """A11, A12, A22 in terms of the second derivatives of U."""
     # NOTE: as printed, (3 m rho^2 - I) with no denominator; not dimensionally homogeneous

@@ -7,7 +7,7 @@ from derive.core.registry import ERRATUM, MATCH, check, symbolically_equal
 from tests.registry_support import assert_proved
 
 
-BE_IDS = ['be:eq2',
+BE_IDS = ['be:eq2', 'be:T',
            'be:Pnk0',
            'be:W',
            'be:C20-C22',
@@ -152,3 +152,15 @@ def test_psi3_difference_is_exactly_the_three_documented_terms(be_entries):
     documented = (-6 * sp.Symbol("beta", positive=True) * PR.E4 * PR.dE3 ** 4 + 42 * PR.E6 * PR.dE3 ** 4
                   + 450 * PR.E4 ** 2 * PR.dE3 * PR.d2E3 - 450 * PR.E4 ** 2 * PR.dE3 * PR.d2E3 * PR.dE4)
     assert sp.expand(diff - documented.subs(sp.Symbol("beta", positive=True), PR.beta)) == 0
+
+
+def test_provenance_of_every_entry(be_build):
+    """The registry's provenance guard (derive/core/provenance.py): with the transcription
+    derive/printed/barkin_elipe.py perturbed, no derived side moves (unless declared a consistency
+    check of the print), every informative printed side moves, and every correction moves
+    (unless it says how it is built instead)."""
+    from derive.core import provenance
+    from derive.core.build import Progress
+    from derive.barkin_elipe import comparisons
+    assert provenance.audit("barkin_elipe", lambda: comparisons.entries(Progress(quiet=True))[0],
+                            entries=be_build.entries) == []

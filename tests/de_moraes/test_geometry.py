@@ -49,15 +49,20 @@ def test_the_map_is_not_canonical_with_a_sign_flip(jacobian):
         assert max(abs(D[i, j]) for i in range(6) for j in range(6)) > 1   # measured 2.0
 
 
-def test_A7_is_the_kinetic_energy_of_the_same_rotation():
-    """T_r (A.7) at an Andoyer state equals (A w^2 + ...)/2 with w = l_body/I (A.3) and
-    l_body from the rotation of (0, 0, L2): the angular momentum convention of symbols.py."""
-    lb = HM.body_angular_momentum()
+def test_A7_is_the_kinetic_energy_of_the_andoyer_state():
+    """T_r (A.7), as derived (HM.rotational_kinetic_energy), equals sum l_k^2 / (2 I_k) with the
+    body components of the angular momentum in Andoyer variables as published -- Deprit (1967),
+    Am. J. Phys. 35, 424; Deprit & Elipe (1993), J. Astronaut. Sci. 41, 603, Eq. (2):
+        l = (sqrt(L2^2 - L1^2) sin l1, sqrt(L2^2 - L1^2) cos l1, L1)
+    -- typed here, not taken from derive/ (HM.body_angular_momentum is what is being checked).
+    exact: a symbolic identity (SymPy, rational arithmetic)."""
+    s = sp.sqrt(L2 ** 2 - L1 ** 2)
+    published = (s * sp.sin(l1)) ** 2 / (2 * A) + (s * sp.cos(l1)) ** 2 / (2 * B) + L1 ** 2 / (2 * C)
     T = HM.rotational_kinetic_energy()
-    from derive.de_moraes.symbols import J2
-    vals = {A: 1.3, B: 1.7, C: 2.2, L1: 0.4, L2: 1.1, l1: 0.77, J2: float(sp.acos(0.4 / 1.1))}
-    direct = sum(float((lb[k] ** 2).subs(vals)) / (2 * float(I.subs(vals))) for k, I in enumerate((A, B, C)))
-    assert float(T.subs(vals)) == pytest.approx(direct, rel=5e-16, abs=0)   # measured 1.4e-16
+    assert sp.simplify(sp.expand_trig(T - published)) == 0
+    # the check can fail: the other published convention's order of sin/cos (l1 -> pi/2 - l1)
+    swapped = published.subs(l1, sp.pi / 2 - l1)
+    assert sp.simplify(sp.expand_trig(T - swapped)) != 0
 
 
 def test_maccullagh_is_the_second_order_potential_of_a_real_body():

@@ -119,3 +119,15 @@ def test_l1_cyclic_exactly_for_A_equal_B():
     c2, w = HM.l1_dependence()
     assert sp.simplify(c2.subs(B, A)) == 0 and w.subs(B, A) == 0
     assert sp.simplify(c2.subs(B, 2 * A)) != 0
+
+
+def test_provenance_of_every_entry(dm_build):
+    """The registry's provenance guard (derive/core/provenance.py): with the transcription
+    derive/printed/de_moraes.py perturbed, no derived side moves (unless declared a consistency
+    check of the print), every informative printed side moves, and every correction moves
+    (unless it says how it is built instead)."""
+    from derive.core import provenance
+    from derive.core.build import Progress
+    from derive.de_moraes import comparisons
+    assert provenance.audit("de_moraes", lambda: comparisons.entries(Progress(quiet=True))[0],
+                            entries=dm_build.entries) == []

@@ -8,9 +8,9 @@ decreases.  The exact side shares no
 code with the series: its own matrices (numeric), its own Newton solve of l = E - e sin E.
 """
 import functools
+import math
 
 import mpmath as mp
-import numpy as np
 import pytest
 
 from derive.de_moraes import potential
@@ -93,16 +93,20 @@ def test_series_error_falls_as_e_to_the_k_plus_1(k):
     print(f"k = {k}: errors {[float(x) for x in errs]}, observed orders {[round(o, 3) for o in orders]}")
     # measured: k = 1: 2.119, 2.060, 2.030; k = 2: 3.044, 3.023, 3.011; k = 3: 4.002, 4.002, 4.001 --
     # the deviation from k + 1 (the next order's share) halves with e, as it must
-    dev = [abs(o - (k + 1)) for o in orders]
-    assert dev[-1] < 0.035 and dev[-1] <= dev[0], orders
-    # and the leading error constant is of order one (the series is the Taylor series of F1)
-    assert 0.5 < float(errs[-1] / mp.mpf(ES[-1]) ** (k + 1)) < 50      # measured 2.1 .. 13.8
+    # bound: decision midpoint between the order k + 1 of a right series and the k of one wrong
+    # at e^k (measured deviations <= 0.030 on the last interval, mpmath: every environment);
+    # and the deviation, the next order's O(e) share, must fall with e (asymptotic regime)
+    assert abs(orders[-1] - (k + 1)) < 0.5 and abs(orders[-1] - k - 1) <= abs(orders[0] - k - 1), orders
+    # bound: the leading error constant is of order one (the series is the Taylor series of F1
+    # in e): measured 2.1 .. 13.8, a decade of margin each side
+    assert 0.5 < float(errs[-1] / mp.mpf(ES[-1]) ** (k + 1)) < 50
 
 
 def test_zero_eccentricity_is_exact():
     """At e = 0 every order agrees with the exact potential to working precision."""
     for k in (1, 2, 3):
-        assert abs(exact_F1(0) - series_F1(k)(0)) < 5 * mp.mpf(10) ** (-41)   # measured 1.1e-41 (1 ulp)
+        # bound: model, a few roundings at 40 digits (1e-40 relative each, F1 ~ 1): measured 1.1e-41
+        assert abs(exact_F1(0) - series_F1(k)(0)) < 5 * mp.mpf(10) ** (-41)
 
 
 def test_series_is_real_and_even():
@@ -111,3 +115,42 @@ def test_series_is_real_and_even():
     from derive.de_moraes import fourier_terms as FT
     for terms in potential.f1_real_terms(2):
         assert FT.from_real_terms(terms)         # raises if a sine term were present
+
+
+def _kernel_args(ecc):
+    P = POINT
+    L2 = 1.0                                     # F1 depends on the momenta only through cos J2, cos II2
+    return (L2 * math.cos(P["J"]), L2, L2 * math.cos(P["I"]), P["l1"], P["l2"], P["l3"], P["l"], P["g"], P["h"],
+            P["a"], ecc, P["i"], P["A"], P["B"], P["C"], P["mu"])
+
+
+def test_generated_kernel_against_the_exact_potential():
+    """The generated gravity_gradient_F1 (numpy and C, committed order e^1) against the exact
+    potential (rotation matrices and a Kepler solve, exact_F1: no Hansen series, nothing shared
+    with the kernel's derivation).  The difference is the truncation error O(e^2) plus rounding:
+      e = 0: rounding only.  bound: model, 64 u (the kernel's ~40 operations on O(1) terms,
+             u = 2^-53, each relative to the largest term 1.4) -- measured 2.2e-16 (AVX2, noAVX2);
+      e > 0: observed order of the error over e = 0.04 .. 0.005 within 0.5 of 2 (decision
+             midpoint between the order N + 1 = 2 of a right e^1 series and the order 1 of a
+             wrong e^1 term); the errors are >= 1e-6, far above rounding (fitting window: all
+             four, each > 1e6 x the e = 0 rounding bound).
+    A Hansen coefficient wrong by 1e-10 relative (in the kernel or in its derivation) moves
+    the e = 0.005 value by ~1e-12 -- invisible here; the e^1 term of a wrong order would not be."""
+    from runtime.loader import load_c_library, load_python
+    import ctypes
+    py = load_python("de_moraes")
+    c = load_c_library("de_moraes").dm_gravity_gradient_F1
+    c.restype, c.argtypes = ctypes.c_double, [ctypes.c_double] * 16
+    u = 2.0 ** -53
+    for fn in (lambda *a: float(py.gravity_gradient_F1(*a)), c):
+        with mp.workdps(DPS):
+            e0 = abs(mp.mpf(fn(*_kernel_args(0.0))) - exact_F1(0))
+        assert e0 <= 64 * u * 1.4, float(e0)     # bound: model (docstring)
+        errs = []
+        for x in ES:
+            with mp.workdps(DPS):
+                errs.append(abs(mp.mpf(fn(*_kernel_args(x))) - exact_F1(x)))
+        assert min(errs) > 1e6 * 64 * u * 1.4   # bound: fitting window (docstring)
+        order = float(mp.log(errs[0] / errs[-1]) / mp.log(mp.mpf(ES[0]) / ES[-1]))
+        print(f"kernel vs exact: errors {[float(v) for v in errs]}, observed order {order:.3f}")
+        assert abs(order - 2) < 0.5             # bound: decision midpoint (docstring)

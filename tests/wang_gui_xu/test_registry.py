@@ -61,3 +61,15 @@ def test_eq45_printed_condition_is_void_and_corrected_matches(wgx_entries):
     w = find_witness(e)
     assert w["printed"] == "not real" and w["derived"] == "False"
     assert symbolically_equal(e, e.corrected)
+
+
+def test_provenance_of_every_entry(wgx_build):
+    """The registry's provenance guard (derive/core/provenance.py): with the transcription
+    derive/printed/wang_gui_xu.py perturbed, no derived side moves (unless declared a consistency
+    check of the print), every informative printed side moves, and every correction moves
+    (unless it says how it is built instead)."""
+    from derive.core import provenance
+    from derive.core.build import Progress
+    from derive.wang_gui_xu import comparisons
+    assert provenance.audit("wang_gui_xu", lambda: comparisons.entries(Progress(quiet=True))[0],
+                            entries=wgx_build.entries) == []
