@@ -28,6 +28,8 @@ import sys
 import time
 from pathlib import Path
 
+from .validation import InputError
+
 PROG = "python -m runtime"
 
 
@@ -269,12 +271,19 @@ def main(argv=None) -> int:
         return int(args.run(args, progress) or 0)
     except UsageError as exc:
         args.parser.error(str(exc))          # prints usage + "error: ...", exits with status 2
-    except ValueError as exc:
-        # a runtime function rejected a value (its message names the argument)
+    except InputError as exc:
+        # a runtime function rejected a value (its message names the argument and the rule)
         args.parser.error(str(exc))
     except BrokenPipeError:
         # stdout closed early (``... | head``): not an error of ours; silence the flush at exit
-        import os
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
+    except Exception:                                       # noqa: BLE001 - reported, not hidden
+        # not a rule the input broke: the computation failed.  Not a usage error (exit 1, with the
+        # traceback), so that a bug never poses as a message about the user's input.
+        import traceback
+        traceback.print_exc()
+        print(f"{parser.prog}: internal error (not a problem of your input; please report it with the "
+              "command line)", file=sys.stderr)
+        return 1
     return 2

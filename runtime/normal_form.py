@@ -90,6 +90,7 @@ from typing import Dict, List, Optional, Tuple
 import numpy as np
 
 from derive.core import lie_series as ls
+from .validation import InputError
 
 __all__ = ["J", "KovalevSavchenko", "LinearNormalForm", "BirkhoffNormalForm",
            "check_taylor", "hessian", "linear_normal_form", "birkhoff", "normal_form",
@@ -136,42 +137,43 @@ def check_taylor(taylor) -> Dict[Tuple[int, int, int, int], float]:
     ValueError (naming the key and the value) for: keys that are not 4-tuples of non-negative
     integers, non-real, NaN or infinite coefficients, non-zero degree-0 or degree-1 terms."""
     if not hasattr(taylor, "items"):
-        raise ValueError(f"taylor must be a dict {{(a1, b1, a2, b2): coefficient}}, "
+        raise InputError(f"taylor must be a dict {{(a1, b1, a2, b2): coefficient}}, "
                          f"got {type(taylor).__name__}")
     out = {}
     for key, value in taylor.items():
         if (not isinstance(key, tuple) or len(key) != _NVARS
                 or not all(isinstance(a, numbers.Integral) and not isinstance(a, bool)
                            for a in key)):
-            raise ValueError(f"taylor key {key!r} must be a tuple of 4 non-negative integers "
+            raise InputError(f"taylor key {key!r} must be a tuple of 4 non-negative integers "
                              "(a1, b1, a2, b2) for q1^a1 p1^b1 q2^a2 p2^b2")
         if any(a < 0 for a in key):
-            raise ValueError(f"taylor key {_key_text(key)} has a negative exponent")
+            raise InputError(f"taylor key {_key_text(key)} has a negative exponent")
         k = tuple(int(a) for a in key)
         if isinstance(value, (bool, np.bool_)) or isinstance(value, (str, bytes)):
-            raise ValueError(f"taylor[{k}] must be a real number, got {value!r}")
+            raise InputError(f"taylor[{k}] must be a real number, got {value!r}")
         if isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real):
-            raise ValueError(f"taylor[{k}] must be real, got the complex value {_plain(value)}")
+            raise InputError(f"taylor[{k}] must be real, got the complex value {_plain(value)}")
         try:
             x = float(value)
         except (TypeError, ValueError):
-            raise ValueError(f"taylor[{k}] must be a real number, got {value!r}") from None
+            raise InputError(f"taylor[{k}] must be a real number, got {value!r}") from None
         if not math.isfinite(x):
-            raise ValueError(f"taylor[{k}] must be finite, got {_plain(x)}")
+            raise InputError(f"taylor[{k}] must be finite, got {_plain(x)}")
         d = sum(k)
         if d < 2 and x != 0.0:
             what = "constant (degree-0)" if d == 0 else \
                 "degree-1 (the origin is not an equilibrium)"
-            raise ValueError(f"taylor[{k}] is a {what} term; it must be zero, got {_plain(x)}")
+            raise InputError(f"taylor[{k}] is a {what} term; it must be zero, got {_plain(x)}")
         if x != 0.0 and d >= 2:
             out[k] = x
     return out
 
 
 def hessian(taylor) -> np.ndarray:
-    """The Hessian P of H at 0 from the degree-2 Taylor coefficients (de Moraes Eq. 9)."""
+    """The Hessian P of H at 0 from the degree-2 Taylor coefficients (de Moraes Eq. 9);
+    ``taylor`` is validated as by ``check_taylor``."""
     P = np.zeros((_NVARS, _NVARS))
-    for e, c in taylor.items():
+    for e, c in check_taylor(taylor).items():
         if sum(e) != 2:
             continue
         idx = [i for i, a in enumerate(e) for _ in range(a)]
@@ -234,10 +236,27 @@ def _null_vector(M: np.ndarray) -> np.ndarray:
     return v * (abs(v[k]) / v[k])
 
 
+def _check_hessian(P) -> np.ndarray:
+    """P as a 4x4 float array; InputError unless it is real, finite and symmetric (to 1e-12 of
+    its size: a Hessian assembled in floating point)."""
+    try:
+        A = np.asarray(P, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"the Hessian P must be a 4x4 real matrix, got {P!r}") from None
+    if A.shape != (_NVARS, _NVARS):
+        raise InputError(f"the Hessian P must be 4x4, got shape {A.shape}")
+    if not np.all(np.isfinite(A)):
+        i, j = (int(k) for k in np.argwhere(~np.isfinite(A))[0])
+        raise InputError(f"the Hessian P[{i}, {j}] must be finite, got {_plain(A[i, j])}")
+    if np.max(np.abs(A - A.T)) > 1e-12 * max(1.0, float(np.max(np.abs(A)))):
+        raise InputError("the Hessian P must be symmetric")
+    return A
+
+
 def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:
     """Classify the equilibrium of H2 = z^T P z / 2 and build the symplectic D (see module
     docstring).  ``P`` is the 4x4 real symmetric Hessian."""
-    P = np.asarray(P, dtype=float)
+    P = _check_hessian(P)
     lams = _eigenvalues(P)
     scale = max(abs(l) for l in lams)
     if scale == 0.0:
@@ -294,8 +313,16 @@ def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:
 
 def resonances(alpha, max_order: int, tol: float = _DEFAULT_TOL) -> List[Tuple[int, int]]:
     """(k1, k2) with 0 < |k1| + |k2| <= max_order, first non-zero entry positive (one of each
-    pair +-k), and |k1 alpha1 + k2 alpha2| <= tol max|alpha|; ordered by |k1| + |k2|."""
-    a1, a2 = alpha
+    pair +-k), and |k1 alpha1 + k2 alpha2| <= tol max|alpha|; ordered by |k1| + |k2|.
+    InputError for non-finite or zero alpha and max_order < 1."""
+    try:
+        a1, a2 = (float(a) for a in alpha)
+    except (TypeError, ValueError):
+        raise InputError(f"alpha must be two real numbers, got {alpha!r}") from None
+    if not (math.isfinite(a1) and math.isfinite(a2)) or (a1 == 0.0 and a2 == 0.0):
+        raise InputError(f"alpha must be finite and not both zero, got ({_plain(a1)}, {_plain(a2)})")
+    if isinstance(max_order, bool) or not isinstance(max_order, numbers.Integral) or max_order < 1:
+        raise InputError(f"max_order must be an integer >= 1, got {max_order!r}")
     scale = max(abs(a1), abs(a2))
     out = []
     for order in range(1, max_order + 1):
@@ -349,11 +376,11 @@ def birkhoff(taylor, order: int, tol: float = _DEFAULT_TOL, check_resonance: boo
     order = _check_order(order)
     lin = linear if linear is not None else linear_normal_form(hessian(tay), tol)
     if lin.kind != "elliptic":
-        raise ValueError(f"no Birkhoff normal form: {lin.reason}")
+        raise InputError(f"no Birkhoff normal form: {lin.reason}")
     if check_resonance:
         res = resonances(lin.alpha, order, tol)
         if res:
-            raise ValueError(f"resonance (k1, k2) = {res[0]}: k1*alpha1 + k2*alpha2 = 0 within "
+            raise InputError(f"resonance (k1, k2) = {res[0]}: k1*alpha1 + k2*alpha2 = 0 within "
                              f"tolerance (alpha = {lin.alpha}); the normal form to order "
                              f"{order} is not a function of the actions")
     M = _complex_matrix(lin.D)
@@ -391,7 +418,7 @@ def birkhoff(taylor, order: int, tol: float = _DEFAULT_TOL, check_resonance: boo
 
 def _check_order(order) -> int:
     if isinstance(order, bool) or not isinstance(order, numbers.Integral) or order < 2:
-        raise ValueError(f"order must be an integer >= 2, got {order!r}")
+        raise InputError(f"order must be an integer >= 2, got {order!r}")
     return int(order)
 
 
@@ -446,7 +473,7 @@ def kovalev_savchenko(taylor, order: int = 4, tol: float = _DEFAULT_TOL) -> Kova
     tay = check_taylor(taylor)
     order = _check_order(order)
     if order < 4:
-        raise ValueError(f"order must be >= 4 for the Kovalev-Savchenko test, got {order}")
+        raise InputError(f"order must be >= 4 for the Kovalev-Savchenko test, got {order}")
     lin = linear_normal_form(hessian(tay), tol)
     if lin.kind == "unstable":
         return KovalevSavchenko(False, lin.reason, lin.eigenvalues)

@@ -20,6 +20,7 @@ from functools import lru_cache
 from numpy.polynomial import legendre as npleg
 
 from derive.core import lie_series as LS
+from .validation import InputError
 
 SQ3 = math.sqrt(3.0)
 MU_ROUTH = (1 - math.sqrt(23 / 27)) / 2          # linear stability of L4 for mu < MU_ROUTH
@@ -53,7 +54,7 @@ def l4_taylor(mu: float, order: int = 6):
     """{(a1, b1, a2, b2): coefficient} of H about L4, degrees 2..order (the degree-1 part
     vanishes at L4; the constant is dropped)."""
     if not 0.0 < mu < 0.5:
-        raise ValueError(f"mu must be in (0, 1/2), got {mu}")
+        raise InputError(f"mu must be in (0, 1/2), got {mu}")
     x0, y0 = 0.5 - mu, SQ3 / 2
     px0, py0 = -SQ3 / 2, 0.5 - mu
     # kinetic + Coriolis part: (px^2 + py^2)/2 + y px - x py with x = x0 + X, ...
@@ -73,7 +74,7 @@ def frequencies(mu: float):
     w = 27 * mu * (1 - mu) / 4
     disc = 1 - 4 * w
     if disc < 0:
-        raise ValueError(f"L4 is linearly unstable for mu = {mu} > mu_Routh = {MU_ROUTH}")
+        raise InputError(f"L4 is linearly unstable for mu = {mu} > mu_Routh = {MU_ROUTH}")
     return math.sqrt((1 + math.sqrt(disc)) / 2), math.sqrt((1 - math.sqrt(disc)) / 2)
 
 
@@ -82,7 +83,7 @@ def resonance_mu(k1: int, k2: int) -> float:
     from .validation import positive_int
     k1, k2 = positive_int("k1", k1), positive_int("k2", k2)
     if k1 < k2:
-        raise ValueError(f"k1 >= k2 is required (omega1 >= omega2), got k1 = {k1}, k2 = {k2}")
+        raise InputError(f"k1 >= k2 is required (omega1 >= omega2), got k1 = {k1}, k2 = {k2}")
     r = k1 / k2
     # omega1 = r omega2, omega1^2 + omega2^2 = 1 -> omega2^2 = 1/(1 + r^2); w = r^2/(1 + r^2)^2
     w = r * r / (1 + r * r) ** 2

@@ -7,7 +7,15 @@ import math
 
 import numpy as np
 
-__all__ = ["first_bad", "check_finite", "check_positive", "real_scalar", "plain", "check_interval", "positive_int"]
+__all__ = ["InputError", "first_bad", "check_finite", "check_positive", "real_scalar", "plain", "check_interval",
+           "positive_int"]
+
+
+class InputError(ValueError):
+    """A value given by the caller breaks a documented rule (the message names the argument,
+    the rule and the value).  A ValueError, so ``except ValueError`` still catches it; the
+    command line turns it, and only it, into a usage error (exit status 2): any other exception
+    from the runtime is a failure of the computation, reported as such."""
 
 
 def first_bad(value, bad):
@@ -25,11 +33,11 @@ def check_finite(name, value):
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be a real number, got {value!r}") from exc
+        raise InputError(f"{name} must be a real number, got {value!r}") from exc
     bad = ~np.isfinite(arr)
     if bad.any():
         where, v = first_bad(arr, bad)
-        raise ValueError(f"{name}{where} must be finite, got {v!r}")
+        raise InputError(f"{name}{where} must be finite, got {v!r}")
     return arr
 
 
@@ -42,26 +50,26 @@ def check_positive(name, value):
     if bad.any():
         where, v = first_bad(arr, bad)
         kind = "negative" if v < 0 else "zero"
-        raise ValueError(f"{name}{where} must be positive, got {v!r} ({kind})")
+        raise InputError(f"{name}{where} must be positive, got {v!r} ({kind})")
     return arr
 
 
 def real_scalar(name, value):
     """float(value) for a finite real scalar; ValueError otherwise."""
     if isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be a real number, got the boolean {value!r}")
+        raise InputError(f"{name} must be a real number, got the boolean {value!r}")
     if isinstance(value, (str, bytes)):
-        raise ValueError(f"{name} must be a real number, got the string {value!r}")
+        raise InputError(f"{name} must be a real number, got the string {value!r}")
     arr = np.asarray(value)
     if arr.ndim != 0:
-        raise ValueError(f"{name} must be a real scalar, got an array of shape {arr.shape}")
+        raise InputError(f"{name} must be a real scalar, got an array of shape {arr.shape}")
     if np.iscomplexobj(arr):
-        raise ValueError(f"{name} must be real, got the complex value {value!r}")
+        raise InputError(f"{name} must be real, got the complex value {value!r}")
     if not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
-        raise ValueError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
+        raise InputError(f"{name} must be a real number, got {value!r} ({type(value).__name__})")
     x = float(arr)
     if not math.isfinite(x):
-        raise ValueError(f"{name} must be finite, got {x!r}")
+        raise InputError(f"{name} must be finite, got {x!r}")
     return x
 
 
@@ -83,7 +91,7 @@ def check_interval(name, value, lo=-math.inf, hi=math.inf, closed=True):
     if bad.any():
         where, v = first_bad(arr, bad)
         br = ("[", "]") if closed else ("(", ")")
-        raise ValueError(f"{name}{where} must be in {br[0]}{plain(lo)}, {plain(hi)}{br[1]}, got {plain(v)}")
+        raise InputError(f"{name}{where} must be in {br[0]}{plain(lo)}, {plain(hi)}{br[1]}, got {plain(v)}")
     return arr
 
 
@@ -91,7 +99,7 @@ def positive_int(name, value) -> int:
     """value as an int >= 1 (bools, floats with a fraction, strings rejected)."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
         if not (isinstance(value, (float, np.floating)) and float(value).is_integer()):
-            raise ValueError(f"{name} must be a positive integer, got {plain(value)}")
+            raise InputError(f"{name} must be a positive integer, got {plain(value)}")
     if int(value) < 1:
-        raise ValueError(f"{name} must be a positive integer, got {plain(value)}")
+        raise InputError(f"{name} must be a positive integer, got {plain(value)}")
     return int(value)

@@ -385,6 +385,39 @@ def test_verdict_point_option_equals_the_file_point():
     assert from_cli == from_file and len(from_cli) == 1
 
 
+def test_verdict_analyses_each_point_given():
+    """Two --point options: two analyses, each that of its own point (runtime analyse_point)."""
+    import math as _m
+    from runtime.de_moraes import satellites as S, stability as ST
+    pts = [("3.82102", "4.45568", "4.25629", "-49.44", "209.6"), ("1.2", "4.0", "-0.8", "30", "100")]
+    argv = ["de-moraes", "verdict", "--table", "4", "--L1", "3.82102", "--starts", "2"]
+    for pt in pts:
+        argv += ["--point", *pt]
+    got = run_json(argv)["points"]
+    assert len(got) == 2 and got[0]["point"] != got[1]["point"]
+    sat = S.paper_satellite(4)
+    for pt, g in zip(pts, got):
+        L1, L2, L3, l2, l3 = (float(x) for x in pt)
+        with np.errstate(all="ignore"):
+            v = ST.analyse_point(sat, L1, L2, L3, _m.radians(l2), _m.radians(l3), require_equilibrium=False)
+        assert g["point"] == dict(zip(("L1", "L2", "L3", "l2", "l3"), v.point))
+        assert g["residual"] == v.residual and g["reason"] == v.reason       # exact: the same computation
+
+
+def test_an_internal_failure_is_not_a_usage_error(monkeypatch):
+    """A failure of the computation (here: a planted numpy error) exits 1 with the traceback and
+    'internal error', never 2 with a message that blames the input."""
+    from runtime.de_moraes import stability as ST
+
+    def broken(*a, **k):
+        raise ValueError("Array must not contain infs or NaNs")
+    monkeypatch.setattr(ST, "analyse_point", broken)
+    import runtime.de_moraes.cli as DC
+    monkeypatch.setattr(DC, "analyse_point", broken, raising=False)
+    status, out, err = run(["de-moraes", "verdict", "--L1", "1", "--starts", "1", "--point", "0.1", "1", "0.2", "0", "0"])
+    assert status == 1 and "internal error" in err and "Traceback" in err and "Array must not" in err
+
+
 # ------------------------------------------------------------------ bad input
 
 def assert_usage_error(argv, option, rule):
@@ -431,6 +464,10 @@ BAD = [
     (["de-moraes", "verdict", "--starts", "0"], "--starts", ">= 1"),
     (["de-moraes", "verdict", "--satellite", "no-such-file.json"], "--satellite", "cannot read"),
     (["de-moraes", "verdict", "--L1", "1", "--starts", "2", "--point", "2", "1", "0", "0", "0"], "--point", "|L1| must be < L2"),
+    # on the boundary |L1| = L2 (cos J2 = 1: the Andoyer chart is singular) the rule, not a numerical failure
+    (["de-moraes", "verdict", "--L1", "1", "--starts", "2", "--point", "1", "1", "0.5", "0", "0"], "--point", "|L1| must be < L2"),
+    (["de-moraes", "verdict", "--L1", "1", "--starts", "2", "--point", "-1", "1", "0.5", "0", "0"], "--point", "|L1| must be < L2"),
+    (["de-moraes", "verdict", "--L1", "1", "--starts", "2", "--point", "0.5", "1", "1", "0", "0"], "--point", "|L3| must be < L2"),
     (["de-moraes", "verdict", "--point", "1", "2", "0"], "--point", "expected 5 arguments"),
     (["wang-gui-xu"], "ACTION", "required"),
 ]

@@ -1,5 +1,5 @@
 """Every public runtime function with numeric inputs, walked with bad inputs: each raises a
-ValueError that names the argument and prints the offending value as a plain number (never
+InputError (a ValueError) that names the argument and prints the offending value as a plain number (never
 np.float64(...)), or returns the NaN its docstring documents.  The public callables left out,
 and the few that do not validate their inputs (marked NOT VALIDATED), are listed in NOT_WALKED.
 
@@ -74,6 +74,13 @@ CASES = [
     (normal_form.check_taylor, dict(taylor={(0, 2, 0, 0): np.nan}), "taylor[(0, 2, 0, 0)]", "nan"),
     (normal_form.birkhoff, dict(taylor={(2, 0, 0, 0): 0.5, (0, 2, 0, 0): 0.5, (0, 0, 2, 0): 0.2,
                                         (0, 0, 0, 2): 0.2}, order=1), "order", "1"),
+    (DEQ.equations, dict(sat=SAT, L1=np.nan, L2=1.0, L3=0.1, l2=0.0, l3=0.0), "L1", "nan"),
+    (DEQ.check_point, dict(L1=0.2, L2=1.0, L3=1.0, l2=0.0, l3=0.0), "|L3|", "1.0"),
+    (DST.scaled_residual, dict(sat=SAT, L1=0.1, L2=1.0, L3=0.1, l2=np.inf, l3=0.0), "l2", "inf"),
+    (normal_form.hessian, dict(taylor={(2, 0, 0, 0): np.nan}), "taylor[(2, 0, 0, 0)]", "nan"),
+    (normal_form.linear_normal_form, dict(P=np.full((4, 4), np.nan)), "P[0, 0]", "nan"),
+    (normal_form.resonances, dict(alpha=(np.nan, 1.0), max_order=4), "alpha", "nan"),
+    (normal_form.resonances, dict(alpha=(1.0, 0.3), max_order=0), "max_order", "0"),
 ]
 
 MODULES = (V, WI, WO, WM, WC, BE, BB, DS, DEQ, DST, normal_form, R3B)
@@ -84,6 +91,7 @@ MODULES = (V, WI, WO, WM, WC, BE, BB, DS, DEQ, DST, normal_form, R3B)
 #: (measured: NaN in, NaN or a LinAlgError out, no ValueError): gaps in runtime/, not in the walk.
 NOT_WALKED = {
     V.first_bad: "message helper (index and value of the first offender), not a validator",
+    V.InputError: "the exception the validators raise (walked: every case expects it), not a validator",
     V.plain: "message helper (formats a number), not a validator",
     WI.physical_mask: "documented to return False on bad moments (test_documented_nans)",
     WM.StabilityMap: "result container", WM.table_row: "takes a StabilityMap",
@@ -92,13 +100,8 @@ NOT_WALKED = {
     BE.coefficient_names: "an int n_max (n_max < 3 gives no names, a float a TypeError)",
     DEQ.Equilibrium: "result container", DST.PointVerdict: "result container",
     DST.available_order: "no input",
-    DEQ.equations: "NOT VALIDATED: equations(sat, nan, ...) returns NaN right-hand sides",
-    DST.scaled_residual: "NOT VALIDATED: a NaN coordinate gives a NaN residual",
     normal_form.KovalevSavchenko: "result container", normal_form.LinearNormalForm: "result container",
     normal_form.BirkhoffNormalForm: "result container",
-    normal_form.hessian: "NOT VALIDATED: a NaN coefficient gives a NaN Hessian",
-    normal_form.linear_normal_form: "NOT VALIDATED: a NaN matrix raises numpy's LinAlgError",
-    normal_form.resonances: "NOT VALIDATED: alpha = (nan, 1) or max_order = 0 return [] silently",
 }
 
 
@@ -112,7 +115,7 @@ def _public_callables(mod):
 @pytest.mark.parametrize("fn, kwargs, argname, value", CASES,
                          ids=[f"{c[0].__module__.split('.')[-1]}.{c[0].__name__}:{c[2]}" for c in CASES])
 def test_bad_input_is_rejected_with_a_plain_message(fn, kwargs, argname, value):
-    with np.errstate(all="ignore"), pytest.raises(ValueError) as ei:
+    with np.errstate(all="ignore"), pytest.raises(V.InputError) as ei:
         fn(**kwargs)
     msg = str(ei.value)
     # as whole words: a one-letter name ("n", "e") or a value ("0") would otherwise match anywhere

@@ -26,7 +26,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..validation import plain
+from ..validation import InputError, plain
 
 __all__ = ["coefficients_from_point_masses", "ASSUMPTION_RTOL"]
 
@@ -54,7 +54,7 @@ def _as_array(name, value, shape_desc):
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be {shape_desc} of numbers") from None
+        raise InputError(f"{name} must be {shape_desc} of numbers") from None
     return arr
 
 
@@ -71,20 +71,20 @@ def coefficients_from_point_masses(masses, positions, R, *, rtol=ASSUMPTION_RTOL
     m = _as_array("masses", masses, "a list")
     pos = _as_array("positions", positions, "a list of [xi, eta, zeta] triples")
     if m.ndim != 1 or m.size == 0:
-        raise ValueError(f"masses must be a non-empty list of numbers, got shape {m.shape}")
+        raise InputError(f"masses must be a non-empty list of numbers, got shape {m.shape}")
     if pos.shape != (m.size, 3):
-        raise ValueError(f"positions must be {m.size} triples [xi, eta, zeta] (one per mass), "
+        raise InputError(f"positions must be {m.size} triples [xi, eta, zeta] (one per mass), "
                          f"got shape {pos.shape}")
     bad = np.flatnonzero(~np.isfinite(m) | ~(m > 0))
     if bad.size:
-        raise ValueError(f"masses[{bad[0]}] must be finite and positive, got {plain(m[bad[0]])}")
+        raise InputError(f"masses[{bad[0]}] must be finite and positive, got {plain(m[bad[0]])}")
     badp = np.argwhere(~np.isfinite(pos))
     if badp.size:
         i, j = badp[0]
-        raise ValueError(f"positions[{i}][{j}] must be finite, got {plain(pos[i, j])}")
+        raise InputError(f"positions[{i}][{j}] must be finite, got {plain(pos[i, j])}")
     R = float(R)
     if not (math.isfinite(R) and R > 0):
-        raise ValueError(f"R must be finite and positive, got {plain(R)}")
+        raise InputError(f"R must be finite and positive, got {plain(R)}")
     x = pos / R
     w = m / m.sum()
     values = _be().point_mass_coefficients(x[:, 0], x[:, 1], x[:, 2])
@@ -103,7 +103,7 @@ def coefficients_from_point_masses(masses, positions, R, *, rtol=ASSUMPTION_RTOL
 
     def fail(keys, what):
         listed = ", ".join(f"{label(k)} = {coef[k]:.6g}" for k in keys if not small(k))
-        raise ValueError(f"the body does not satisfy the paper's assumption: {what} ({listed}; "
+        raise InputError(f"the body does not satisfy the paper's assumption: {what} ({listed}; "
                          f"zero means <= {rtol:g} x the degree's size bound)")
 
     first = [k for k in names if k[1] == 1]

@@ -12,6 +12,7 @@ import re
 import warnings
 
 from ..cli import UsageError, add_action, json_number, plain, positive_float, positive_int, print_json, read_json
+from ..validation import InputError
 
 HELP = "Barkin & Elipe (1994): stationary motions of a satellite with a sphere of inertia"
 
@@ -86,7 +87,7 @@ def _read_point_masses(path):
         raise UsageError("--point-masses", "positions must be a list of [xi, eta, zeta] number triples")
     try:
         C, S, low = coefficients_from_point_masses(masses, positions, R)
-    except ValueError as exc:
+    except InputError as exc:
         raise UsageError("--point-masses", str(exc)) from None
     return C, S, low
 
@@ -113,14 +114,14 @@ def run_solutions(args, progress):
         source = {"point_masses": str(args.point_masses)}
     try:
         validate_coefficients(C, S)
-    except ValueError as exc:
+    except InputError as exc:
         raise UsageError("--coefficients" if args.coefficients is not None else "--point-masses", str(exc)) from None
     progress(f"roots of h0 = E3 and the series (16) to order {args.order}")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
             sols = stationary_solutions(args.eps, args.beta, C, S, order=args.order)
-        except ValueError as exc:     # inputs validated above: what is left is eps (too large)
+        except InputError as exc:     # inputs validated above: what is left is eps (too large)
             raise UsageError("--eps", str(exc)) from None
     notes = [str(w.message) for w in caught]
     for note in notes:

@@ -59,6 +59,7 @@ from matplotlib.patches import Patch  # noqa: E402
 from scipy.optimize import brentq  # noqa: E402
 
 from ..loader import load_python  # noqa: E402
+from ..validation import InputError
 
 __all__ = ["FigureData", "make_figures", "find_stationary", "trace_branches", "main",
            "C33", "C44", "C_RANGE", "CC_RANGE", "ALPHAS_FIG2", "ALPHAS_FIG4",
@@ -152,14 +153,14 @@ def _check_int(name, value, minimum):
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer >= {minimum}, got {value!r}")
     if value < minimum:
-        raise ValueError(f"{name} must be >= {minimum}, got {value}")
+        raise InputError(f"{name} must be >= {minimum}, got {value}")
     return int(value)
 
 
 def _prepare_out_dir(out_dir) -> Path:
     """Create ``out_dir`` (with parents) and check that a file can be written in it."""
     if out_dir is None or (isinstance(out_dir, str) and not out_dir.strip()):
-        raise ValueError("output directory must be a non-empty path")
+        raise InputError("output directory must be a non-empty path")
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise NotADirectoryError(f"output path {out} exists and is not a directory")

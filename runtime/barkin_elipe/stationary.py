@@ -76,7 +76,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..validation import real_scalar
+from ..validation import InputError, real_scalar
 
 __all__ = ["zero_order_roots", "stationary_solutions", "StationarySolution",
            "beta_from_masses", "validate_coefficients", "coefficient_names",
@@ -135,7 +135,7 @@ def _int_key(name, key):
     if not (isinstance(key, tuple) and len(key) == 2
             and all(isinstance(v, numbers.Integral) and not isinstance(v, (bool, np.bool_))
                     for v in key)):
-        raise ValueError(f"{name}: keys must be integer pairs (n, k), got {key!r}")
+        raise InputError(f"{name}: keys must be integer pairs (n, k), got {key!r}")
     return int(key[0]), int(key[1])
 
 
@@ -155,12 +155,12 @@ def validate_coefficients(C, S, n_max=None):
     out = []
     for name, d in (("C", C), ("S", S)):
         if not isinstance(d, Mapping):
-            raise ValueError(f"{name} must be a dict {{(n, k): value}}, got {type(d).__name__}")
+            raise InputError(f"{name} must be a dict {{(n, k): value}}, got {type(d).__name__}")
         clean = {}
         for key, value in d.items():
             n, k = _int_key(name, key)
             if not (3 <= n <= n_max and 0 <= k <= n):
-                raise ValueError(f"{name}[{key!r}]: coefficient outside 3 <= n <= {n_max}, "
+                raise InputError(f"{name}[{key!r}]: coefficient outside 3 <= n <= {n_max}, "
                                  f"0 <= k <= n (series order N = {n_max - 3} uses harmonics "
                                  f"n = 3..N+3)")
             x = real_scalar(f"{name}[{key!r}]", value)
@@ -170,7 +170,7 @@ def validate_coefficients(C, S, n_max=None):
                            else "n - k odd: the paper assumes O-xi-eta is a plane of dynamical "
                                 "symmetry, so these coefficients vanish (and they do not enter "
                                 "the planar force function)")
-                    raise ValueError(f"{name}[{key!r}] = {x!r} must be 0: {why}")
+                    raise InputError(f"{name}[{key!r}] = {x!r} must be 0: {why}")
                 continue
             clean[(n, k)] = x
         out.append(clean)
@@ -180,9 +180,9 @@ def validate_coefficients(C, S, n_max=None):
 def _check_eps(eps):
     eps = real_scalar("eps", eps)
     if eps <= 0.0:
-        raise ValueError(f"eps = R/a must be positive, got {eps!r}")
+        raise InputError(f"eps = R/a must be positive, got {eps!r}")
     if eps >= 1.0:
-        raise ValueError(f"eps = R/a = {eps!r} is not small enough for the series (16): eps >= 1 "
+        raise InputError(f"eps = R/a = {eps!r} is not small enough for the series (16): eps >= 1 "
                          "means R >= a, where the harmonic expansion (1) diverges")
     return eps
 
@@ -190,7 +190,7 @@ def _check_eps(eps):
 def _check_beta(beta):
     beta = real_scalar("beta", beta)
     if beta <= 0.0:
-        raise ValueError(f"beta = I/(mu R^2) must be positive, got {beta!r} "
+        raise InputError(f"beta = I/(mu R^2) must be positive, got {beta!r} "
                          "(beta <= 0 needs I <= 0 or mu <= 0: non-physical)")
     return beta
 
@@ -200,10 +200,10 @@ def _check_order(order):
     if order is None:
         return N
     if isinstance(order, (bool, np.bool_)) or not isinstance(order, numbers.Integral):
-        raise ValueError(f"order must be an integer 1..{N}, got {order!r}")
+        raise InputError(f"order must be an integer 1..{N}, got {order!r}")
     order = int(order)
     if not (1 <= order <= N):
-        raise ValueError(f"order must be in 1..{N} (SERIES_ORDER of the generated module), "
+        raise InputError(f"order must be in 1..{N} (SERIES_ORDER of the generated module), "
                          f"got {order}")
     return order
 
@@ -220,19 +220,19 @@ def beta_from_masses(I, m, m0, R):
     for name, v in (("I", I), ("m", m), ("m0", m0), ("R", R)):
         arr = np.asarray(v)
         if arr.dtype.kind not in "iuf":
-            raise ValueError(f"{name} must be real, got {v!r}")
+            raise InputError(f"{name} must be real, got {v!r}")
         arr = arr.astype(float)
         if not np.all(np.isfinite(arr)):
-            raise ValueError(f"{name} must be finite, got {v!r}")
+            raise InputError(f"{name} must be finite, got {v!r}")
         if not np.all(arr > 0):
-            raise ValueError(f"{name} must be positive, got {v!r}"
+            raise InputError(f"{name} must be positive, got {v!r}"
                              + (" (I <= 0 is non-physical)" if name == "I" else ""))
         vals[name] = arr
     I, m, m0, R = vals["I"], vals["m"], vals["m0"], vals["R"]
     mu = m * (m0 / (m0 + m))
     beta = I / (mu * R * R)
     if not np.all(np.isfinite(beta) & (beta > 0)):
-        raise ValueError(f"beta = I/(mu R^2) overflows or underflows for I={I}, m={m}, "
+        raise InputError(f"beta = I/(mu R^2) overflows or underflows for I={I}, m={m}, "
                          f"m0={m0}, R={R}")
     return float(beta) if beta.ndim == 0 else beta
 
@@ -324,7 +324,7 @@ def zero_order_roots(C, S, *, return_multiple=False):
     a1, b1, a3, b3 = (float(v) for v in _be().zero_order_fourier(*c3))
     scale = max(abs(a1), abs(b1), abs(a3), abs(b3))
     if scale == 0.0:
-        raise ValueError("the third harmonics C31, S31, C33, S33 are all zero: h0 = 0 "
+        raise InputError("the third harmonics C31, S31, C33, S33 are all zero: h0 = 0 "
                          "identically, so Section 5 does not apply and the zero order comes "
                          "from the fourth harmonics (Section 5.2 applies; not implemented)")
     a1, b1, a3, b3 = a1 / scale, b1 / scale, a3 / scale, b3 / scale
@@ -491,7 +491,7 @@ def stationary_solutions(eps, beta, C, S, order=None):
                       * eps ** k for k in range(1, order + 1))
         ok, j, Tj = _convergence_ok(terms)
         if not ok:
-            raise ValueError(
+            raise InputError(
                 f"eps = {eps!r} is not small enough for the series (16) at psi0 = {psi0!r}: "
                 f"the last term T_{order} = {terms[-1]:.3g} is not smaller than "
                 f"T_{j} = {Tj:.3g} (T_k = max(|psi_k|, |r_k|, |p_k|) eps^k; no sign of "

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 from ..cli import UsageError, add_action, finite_float, json_number, plain, positive_int, print_json, read_json
+from ..validation import InputError
 
 HELP = "de Moraes et al. (2009): gravity-gradient attitude equilibria, Kovalev-Savchenko verdicts"
 
@@ -80,7 +81,7 @@ def read_satellite(path):
               l1=_angle(opt, frozen, "l1_deg"))
     try:
         sat = Satellite(name=str(doc.get("name", path)), **kw)
-    except ValueError as exc:
+    except InputError as exc:
         raise UsageError(opt, str(exc)) from None
     L1 = doc.get("L1")
     if L1 is not None:
@@ -165,7 +166,7 @@ def run_verdict(args, progress):
         try:
             with np.errstate(all="ignore"):
                 analysed.append(analyse_point(sat, *pt, require_equilibrium=False))
-        except ValueError as exc:
+        except InputError as exc:
             raise UsageError("--satellite" if j < n_file_points else "--point", f"points[{j}]: {exc}") from None
     n_eq = sum(len(f) for _, f in searches)
     theorem = ("the stated model (frozen orbit) has no equilibrium with L2 > 0 for any inertia, orbit and l1 "

@@ -30,6 +30,7 @@ import numpy as np
 from scipy.optimize import root
 
 from .satellites import Satellite
+from ..validation import InputError, real_scalar
 
 RESIDUAL_TOL = 1e-10
 SINGULAR_TOL = 1e-7          # |cos J2|, |cos II2| > 1 - SINGULAR_TOL: an Andoyer singularity
@@ -66,8 +67,28 @@ class Equilibrium:
         return math.acos(max(-1.0, min(1.0, self.L3 / self.L2)))
 
 
+def check_point(L1, L2, L3, l2, l3):
+    """Validate an Andoyer point; returns floats.  L2 > 0, |L1| < L2, |L3| < L2, all finite."""
+    L1, L2, L3 = (real_scalar(n, v) for n, v in (("L1", L1), ("L2", L2), ("L3", L3)))
+    l2, l3 = real_scalar("l2", l2), real_scalar("l3", l3)
+    if L2 <= 0:
+        raise InputError(f"L2 must be positive, got {L2}")
+    if abs(L1) >= L2:
+        raise InputError(f"|L1| must be < L2 (cos J2 = L1/L2), got L1 = {L1}, L2 = {L2}")
+    if abs(L3) >= L2:
+        raise InputError(f"|L3| must be < L2 (cos II2 = L3/L2), got L3 = {L3}, L2 = {L2}")
+    return L1, L2, L3, l2, l3
+
+
 def equations(sat: Satellite, L1, L2, L3, l2, l3):
-    """The six right-hand sides of (4) (dl1/dt, dL1/dt, dl2/dt, dL2/dt, dl3/dt, dL3/dt) at the point."""
+    """The six right-hand sides of (4) (dl1/dt, dL1/dt, dl2/dt, dL2/dt, dl3/dt, dL3/dt) at the point
+    (validated by ``check_point``)."""
+    L1, L2, L3, l2, l3 = check_point(L1, L2, L3, l2, l3)
+    return _rhs(sat, L1, L2, L3, l2, l3)
+
+
+def _rhs(sat, L1, L2, L3, l2, l3):
+    """equations() without the check: the root finder probes points beyond the singularities."""
     return tuple(float(v) for v in _dm().equations_of_motion(L1, L2, L3, sat.l1, l2, l3, *sat.orbit_args()))
 
 
@@ -81,7 +102,7 @@ def _residual_reduced(x, sat, n, Iref, L1):
     sigma, I2, l2, l3 = x
     L2 = math.exp(sigma) * Iref * n
     L3 = L2 * math.cos(I2)
-    _, _, dl2, dL2, dl3, dL3 = equations(sat, L1, L2, L3, l2, l3)
+    _, _, dl2, dL2, dl3, dL3 = _rhs(sat, L1, L2, L3, l2, l3)
     return [dl2 / n, dl3 / n, dL2 / (n * n * Iref), dL3 / (n * n * Iref)]
 
 
@@ -100,13 +121,13 @@ def find_equilibria(sat: Satellite, L1: float, *, n_starts: int = 200, seed: int
     """All equilibria of the reduced system at this L1 [kg m^2/s] found from ``n_starts``
     starting points, sorted by L2.  Raises ValueError for a non-finite L1 or n_starts < 1."""
     if not isinstance(n_starts, int) or isinstance(n_starts, bool) or n_starts < 1:
-        raise ValueError(f"n_starts must be a positive integer, got {n_starts!r}")
+        raise InputError(f"n_starts must be a positive integer, got {n_starts!r}")
     try:
         L1 = float(L1)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"L1 must be a real number, got {L1!r}") from exc
+        raise InputError(f"L1 must be a real number, got {L1!r}") from exc
     if not math.isfinite(L1):
-        raise ValueError(f"L1 must be finite, got {L1}")
+        raise InputError(f"L1 must be finite, got {L1}")
     n, Iref = _scales(sat)
     P0 = Iref * n
     rng = np.random.default_rng(seed)

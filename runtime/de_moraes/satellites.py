@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
-from ..validation import real_scalar
+from ..validation import InputError, real_scalar
 
 MU_EARTH = 3.986004418e14           # m^3/s^2
 KG_KM2 = 1e6                        # kg m^2 per kg km^2
@@ -45,13 +45,13 @@ class Satellite:
             object.__setattr__(self, f, real_scalar(f, getattr(self, f)))
         for f in ("A", "B", "C", "a", "mass", "mu"):
             if getattr(self, f) <= 0:
-                raise ValueError(f"{f} must be positive, got {getattr(self, f)}")
+                raise InputError(f"{f} must be positive, got {getattr(self, f)}")
         A, B, C = self.A, self.B, self.C
         for x, y, z, nx, ny, nz in ((A, B, C, "A", "B", "C"), (B, A, C, "B", "A", "C"), (C, A, B, "C", "A", "B")):
             if x > (y + z) * (1 + 1e-12):
-                raise ValueError(f"triangle inequality {nx} <= {ny} + {nz} violated: {nx} = {x} > {y + z}")
+                raise InputError(f"triangle inequality {nx} <= {ny} + {nz} violated: {nx} = {x} > {y + z}")
         if not 0.0 <= self.e < 1.0:
-            raise ValueError(f"e must be in [0, 1) (elliptic orbit), got {self.e}")
+            raise InputError(f"e must be in [0, 1) (elliptic orbit), got {self.e}")
 
     @property
     def mean_motion(self) -> float:
@@ -86,6 +86,6 @@ INERTIA_SETS = {
 def paper_satellite(table: int) -> Satellite:
     """The satellite of Table ``table`` (1, 3-8) in SI units, orbit frozen at perigee."""
     if table not in INERTIA_SETS:
-        raise ValueError(f"table must be one of {sorted(INERTIA_SETS)}, got {table}")
+        raise InputError(f"table must be one of {sorted(INERTIA_SETS)}, got {table}")
     kind, A, B, C = INERTIA_SETS[table]
     return Satellite(name=f"Table {table} ({kind} type)", A=A * KG_KM2, B=B * KG_KM2, C=C * KG_KM2, **_orbit(kind))

@@ -24,8 +24,8 @@ from functools import lru_cache
 import numpy as np
 
 from ..normal_form import kovalev_savchenko
-from ..validation import real_scalar
-from .equilibria import equations
+from ..validation import InputError
+from .equilibria import check_point, equations
 from .satellites import Satellite
 
 EQUILIBRIUM_TOL = 1e-8
@@ -54,26 +54,13 @@ def available_order() -> int:
     return k
 
 
-def check_point(L1, L2, L3, l2, l3):
-    """Validate an Andoyer point; returns floats.  L2 > 0, |L1| < L2, |L3| < L2, all finite."""
-    L1, L2, L3 = (real_scalar(n, v) for n, v in (("L1", L1), ("L2", L2), ("L3", L3)))
-    l2, l3 = real_scalar("l2", l2), real_scalar("l3", l3)
-    if L2 <= 0:
-        raise ValueError(f"L2 must be positive, got {L2}")
-    if abs(L1) >= L2:
-        raise ValueError(f"|L1| must be < L2 (cos J2 = L1/L2), got L1 = {L1}, L2 = {L2}")
-    if abs(L3) >= L2:
-        raise ValueError(f"|L3| must be < L2 (cos II2 = L3/L2), got L3 = {L3}, L2 = {L2}")
-    return L1, L2, L3, l2, l3
-
-
 def taylor_coefficients(sat: Satellite, L1, L2, L3, l2, l3, order=4):
     """{(a1, b1, a2, b2): coefficient} of F about the point, nondimensional (module docstring),
     degrees 2..order (order <= available_order())."""
     L1, L2, L3, l2, l3 = check_point(L1, L2, L3, l2, l3)
     top = available_order()
     if not isinstance(order, int) or not 2 <= order <= top:
-        raise ValueError(f"order must be an integer in 2..{top} (make derive DM_TAYLOR_ORDER=N for more), got {order!r}")
+        raise InputError(f"order must be an integer in 2..{top} (make derive DM_TAYLOR_ORDER=N for more), got {order!r}")
     n = sat.mean_motion
     P0 = max(sat.A, sat.B, sat.C) * n
     args = (L1, L2, L3, sat.l1, l2, l3, *sat.orbit_args())
@@ -114,6 +101,7 @@ def scaled_residual(sat: Satellite, L1, L2, L3, l2, l3):
     """Largest of |dF/dL_k| / n and |dF/dl_k| / (n^2 I) over w = (l2, L2, l3, L3)."""
     n = sat.mean_motion
     Iref = max(sat.A, sat.B, sat.C)
+    L1, L2, L3, l2, l3 = check_point(L1, L2, L3, l2, l3)
     _, _, dl2, dL2, dl3, dL3 = equations(sat, L1, L2, L3, l2, l3)
     return max(abs(dl2) / n, abs(dl3) / n, abs(dL2) / (n * n * Iref), abs(dL3) / (n * n * Iref))
 
@@ -124,7 +112,7 @@ def analyse_point(sat: Satellite, L1, L2, L3, l2, l3, *, order=4, require_equili
     L1, L2, L3, l2, l3 = check_point(L1, L2, L3, l2, l3)
     res = scaled_residual(sat, L1, L2, L3, l2, l3)
     if require_equilibrium and res > EQUILIBRIUM_TOL:
-        raise ValueError(f"the point is not an equilibrium of (4): scaled residual {res:.3g} > {EQUILIBRIUM_TOL:g} "
+        raise InputError(f"the point is not an equilibrium of (4): scaled residual {res:.3g} > {EQUILIBRIUM_TOL:g} "
                          "(the model has no regular equilibrium, registry entry dm:sec7-equilibria; pass "
                          "require_equilibrium=False to analyse the Taylor expansion without its linear terms)")
     degree = max(order, min(available_order(), 6))      # the order-6 normal form wants degrees 5, 6

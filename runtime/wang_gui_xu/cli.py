@@ -17,6 +17,7 @@ import numpy as np
 
 from ..cli import (UsageError, add_action, check_grid_fits, finite_float, int_at_least, output_dir, plain,
                    positive_float, print_json)
+from ..validation import InputError
 from . import constants as C
 
 HELP = "Wang, Gui & Xu: relative equilibria of a rigid body in a J2 field, linear stability"
@@ -170,7 +171,7 @@ def run_point(args, progress):
     wgx = load_python("wang_gui_xu")
     try:
         check_inertia(args.Ixx, args.Iyy, args.Izz)
-    except ValueError as exc:
+    except InputError as exc:
         raise UsageError("--Ixx/--Iyy/--Izz", str(exc)) from None
     mu, m, Ixx, Iyy, Izz = args.mu, args.m, args.Ixx, args.Iyy, args.Izz
     eps = C.eps_of_J2(args.J2, args.a_E)
@@ -182,7 +183,7 @@ def run_point(args, progress):
         k = 1.5 * K / Rk ** 2
         try:
             Re = float(solve_Re(mu, Omega, eps, m, Ixx, Iyy, Izz))
-        except ValueError as exc:
+        except InputError as exc:
             raise UsageError("--omega", str(exc)) from None
         if K >= 0:
             why = ("K = (Iyy + Izz - 2 Ixx)/m + eps >= 0: (17) has exactly one positive root "

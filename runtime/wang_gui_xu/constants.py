@@ -35,6 +35,7 @@ Hence figure = 3 + 3 * index(J2 in (41)) + index(Ixx/m in (43)).
 from __future__ import annotations
 
 import numpy as np
+from ..validation import InputError
 
 # --- Planet P: same mass and equatorial radius as the Earth ("Case Studies") -------------
 GM1 = 3.986005e14        # m^3/s^2, "GM_1 = 3.986005 x 10^14 m^3/s^2"
@@ -69,7 +70,7 @@ def figure_number(J2: float, Ixx_over_m: float) -> int:
     """Figure number (3..17) of the case (J2, Ixx/m); see the module docstring for evidence.
     ValueError for a case the paper does not have."""
     if J2 not in J2_VALUES or Ixx_over_m not in IXX_OVER_M_VALUES:
-        raise ValueError(f"(J2, Ixx/m) = ({J2}, {Ixx_over_m}) is not a case of the paper: J2 in {J2_VALUES}, "
+        raise InputError(f"(J2, Ixx/m) = ({J2}, {Ixx_over_m}) is not a case of the paper: J2 in {J2_VALUES}, "
                          f"Ixx/m in {IXX_OVER_M_VALUES}")
     return 3 + 3 * J2_VALUES.index(J2) + IXX_OVER_M_VALUES.index(Ixx_over_m)
 

@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..validation import check_finite, check_interval, check_positive, first_bad as _first_bad, plain
+from ..validation import InputError, check_finite, check_interval, check_positive, first_bad as _first_bad, plain
 
 __all__ = [
     "inertia_from_sigmas",
@@ -135,7 +135,7 @@ def check_inertia(Ixx, Iyy, Izz, rtol=TRIANGLE_RTOL):
             where, va = _first_bad(a, bad)
             _, vb = _first_bad(b, bad)
             _, vc = _first_bad(c, bad)
-            raise ValueError(
+            raise InputError(
                 f"triangle inequality {na} <= {nb} + {nc} violated{(' at ' + where) if where else ''}: "
                 f"{na} = {plain(va)} > {nb} + {nc} = {plain(vb)} + {plain(vc)} = {plain(vb + vc)}"
             )

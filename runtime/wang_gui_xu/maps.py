@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import constants as C
-from ..validation import check_positive, plain, positive_int, real_scalar
+from ..validation import InputError, check_positive, plain, positive_int, real_scalar
 from .inertia import inertia_from_sigmas, physical_mask
 from .orbit import solve_Re
 
@@ -43,7 +43,7 @@ def cell_centres(n: int, lo: float = C.SIGMA_RANGE[0], hi: float = C.SIGMA_RANGE
     n = positive_int("n", n)
     lo, hi = real_scalar("lo", lo), real_scalar("hi", hi)
     if not lo < hi:
-        raise ValueError(f"the range must have lo < hi, got lo = {plain(lo)}, hi = {plain(hi)}")
+        raise InputError(f"the range must have lo < hi, got lo = {plain(lo)}, hi = {plain(hi)}")
     return lo + (hi - lo) * (2.0 * np.arange(n) + 1.0) / (2.0 * n)
 
 
@@ -137,7 +137,7 @@ def resolve_backend(backend):
         if backend == "c":
             ck = load_c()
             return "c", ck.linearly_stable_n, load_python()
-        raise ValueError(f"backend must be 'python' or 'c', got {backend!r}")
+        raise InputError(f"backend must be 'python' or 'c', got {backend!r}")
     from .ckernels import CKernels
     fn = getattr(backend, "linearly_stable_n", None) or blocked(backend.linearly_stable)
     classical = backend if hasattr(backend, "classical_stable") else load_python()
@@ -172,7 +172,7 @@ def stability_map(J2, Ixx_over_m, n=201, backend="python", mu=C.GM1, a_E=C.A_E,
     for name, v in (("mu", mu), ("a_E", a_E), ("Omega", Omega), ("m", m)):
         check_positive(name, real_scalar(name, v))
     if not (isinstance(sigma_range, (tuple, list)) and len(sigma_range) == 2):
-        raise ValueError(f"sigma_range must be (lo, hi), got {sigma_range!r}")
+        raise InputError(f"sigma_range must be (lo, hi), got {sigma_range!r}")
     label, stable_fn, classical_mod = resolve_backend(backend)
     axis = cell_centres(n, *sigma_range)
     sx, sy = np.meshgrid(axis, axis, indexing="ij")       # [i_x, i_y]
@@ -239,7 +239,7 @@ def stable_fraction_table(n=201, backend="python", return_maps=False, progress=N
     chosen = sorted(C.FIGURES) if figures is None else sorted(set(figures))
     bad = [f for f in chosen if f not in C.FIGURES]
     if bad:
-        raise ValueError(f"figures must be among {sorted(C.FIGURES)}, got {bad}")
+        raise InputError(f"figures must be among {sorted(C.FIGURES)}, got {bad}")
     for fig in chosen:
         J2, a = C.FIGURES[fig]
         smap = stability_map(J2, a, n=n, backend=backend, **kw)

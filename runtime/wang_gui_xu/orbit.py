@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..validation import check_finite, check_positive, plain
+from ..validation import InputError, check_finite, check_positive, plain
 
 __all__ = ["kepler_radius", "potential_K", "solve_Re", "X_MIN", "K_CRIT"]
 
@@ -135,7 +135,7 @@ def solve_Re(mu, Omega, eps, m, Ixx, Iyy, Izz, *, nan_if_no_root=False):
     noroot = k < K_CRIT
     if noroot.any() and not nan_if_no_root:
         idx = tuple(int(i) for i in np.argwhere(noroot)[0]) if noroot.ndim else ()
-        raise ValueError(
+        raise InputError(
             "Eq. (17) has no positive root R_e"
             f"{(' at index ' + str(list(idx))) if idx else ''}: "
             f"K = (Iyy + Izz - 2 Ixx)/m + eps = {plain(K[idx])} m^2 is below the minimum "
