@@ -9,6 +9,7 @@ least two of these environments, times a safety factor of at least 4.
 
     python -m tests.numerical_environments                 # describe the default environment
     python -m tests.numerical_environments --env noAVX2 -- -q -n 2 tests/test_normal_form.py
+    python -m tests.numerical_environments --env noAVX2 --sensitive -- -q -n 2   # .ci/run's second pass
 
 runs pytest (the arguments after ``--``) with the environment's variables set, after printing
 which SIMD extensions numpy uses, which OpenBLAS kernel is active and the glibc tunables.
@@ -35,6 +36,22 @@ ENVIRONMENTS = {
     "noAVX2": {"NPY_DISABLE_CPU_FEATURES": f"AVX2 FMA3 {AVX512}", "OPENBLAS_CORETYPE": "Sandybridge",
                "GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX2,-FMA"},
 }
+
+#: The numerically sensitive tests: everything whose result depends on floating-point paths (the
+#: generated kernels, the runtime's solvers and normaliser, the accuracy and order fits, the CLI's
+#: printed numbers).  Left out: the symbolic builds and registry (pure-Python SymPy/mpmath: the same
+#: on every machine), the freshness and provenance tests, compiler/sanitizer matrices, figure and
+#: bench smoke tests.  `.ci/run` runs these a second time in the "noAVX2" environment.
+SENSITIVE = (
+    "tests/test_normal_form.py", "tests/test_numpy_paths.py", "tests/test_cli.py", "tests/test_libm_parity.py",
+    "tests/test_runtime_validation.py", "tests/test_frequency_shift.py",
+    "tests/wang_gui_xu/test_runtime.py", "tests/wang_gui_xu/test_runtime_kernels.py",
+    "tests/wang_gui_xu/test_accuracy.py", "tests/wang_gui_xu/test_independent.py",
+    "tests/barkin_elipe/test_runtime.py", "tests/barkin_elipe/test_figures.py", "tests/barkin_elipe/test_restricted.py",
+    "tests/barkin_elipe/test_series.py", "tests/barkin_elipe/test_harmonics.py", "tests/barkin_elipe/test_kernels.py",
+    "tests/de_moraes/test_runtime.py", "tests/de_moraes/test_kernels.py", "tests/de_moraes/test_series.py",
+    "tests/de_moraes/test_geometry.py",
+)
 
 #: Where the values quoted as measured in tests/ come from (tests/README.md):
 #:   "AVX-512"  the development / CI machine of sessions 1-4 (Intel, AVX-512), earlier sessions;
@@ -84,12 +101,14 @@ def run(name: str, pytest_args, python=sys.executable) -> int:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m tests.numerical_environments", description=__doc__.splitlines()[0])
     ap.add_argument("--env", choices=sorted(ENVIRONMENTS), help="run pytest in this environment")
+    ap.add_argument("--sensitive", action="store_true", help="append the numerically sensitive test files (SENSITIVE)")
     ap.add_argument("pytest_args", nargs="*", help="arguments of pytest (after --)")
     a = ap.parse_args(argv)
     if a.env is None:
         print(describe())
         return 0
-    return run(a.env, a.pytest_args)
+    files = [f for f in SENSITIVE if os.path.exists(f)] if a.sensitive else []
+    return run(a.env, [*a.pytest_args, *files])
 
 
 if __name__ == "__main__":

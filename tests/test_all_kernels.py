@@ -20,13 +20,14 @@ import sympy as sp
 from derive.core.papers import PAPERS
 from runtime.kernel_domains import kernel_arguments, points
 from runtime.loader import load_c_library, load_python
+from tests.libm_parity import numpy_uses_libm
 
 N_POINTS = 30
-#: measured maxima relative to the output scale (printed per kernel): the largest are the BE
-#: series kernel 4.2e-14, WGX char_coeffs 1.8e-14 (off the equilibrium manifold, its purpose), the
-#: double-double equilibrium_char_coeffs 5.5e-16,
-#: DM F1 9.2e-15; every other kernel <= 8e-15
-BOUND = 1e-13
+#: bound: measured x 4.8 -- maxima relative to the output scale (printed per kernel): the BE series
+#: kernel 4.2e-14 (AVX-512, AVX2 and noAVX2 alike), WGX char_coeffs 1.8e-14 (off the equilibrium
+#: manifold, its purpose), DM F1 9.2e-15, the double-double equilibrium_char_coeffs 5.5e-16; every
+#: other kernel <= 8e-15.  A coefficient wrong by 1e-10 relative exceeds it ~500 times.
+BOUND = 2e-13
 
 
 @functools.lru_cache(maxsize=None)
@@ -108,7 +109,8 @@ def test_numpy_against_50_digit_evaluation(key, name):
 @pytest.mark.parametrize("key", [p.key for p in PAPERS])
 def test_c_batch_forms_equal_numpy_bitwise(key):
     """<prefix><name>_n of every kernel (packed arguments and outputs point-major) equals the
-    numpy function on 500 points, bit for bit."""
+    numpy function on 500 points, bit for bit where numpy's array loops use libm's sin/cos
+    (tests/libm_parity.py; else within twice the 50-digit bound)."""
     lib = load_c_library(key)
     mod = load_python(key)
     prefix = {"wang_gui_xu": "wgx_", "barkin_elipe": "be_", "de_moraes": "dm_"}[key]
@@ -131,6 +133,15 @@ def test_c_batch_forms_equal_numpy_bitwise(key):
         fn.argtypes = [ctypes.c_long] + [dp] * (len(args) + 1)
         out = np.zeros(py.size)
         fn(n, *[c.ctypes.data_as(dp) for c in cols], out.ctypes.data_as(dp))
-        assert np.array_equal(out.reshape(py.shape), py, equal_nan=True), name
+        out = out.reshape(py.shape)
+        if numpy_uses_libm():
+            # exact: the same operations in the same order (one printer pass, -ffp-contract=off,
+            # -fno-tree-slp-vectorize: runtime/loader.py) through the same libm (tests/libm_parity.py)
+            assert np.array_equal(out, py, equal_nan=True), name
+        else:
+            # bound: model, C and the numpy array path are each within BOUND of the 50-digit
+            # reference (test_numpy_against_50_digit_evaluation; C == the libm scalar path)
+            scale = np.maximum(np.nanmax(np.abs(py), axis=-1, keepdims=True), 1e-300)
+            assert np.all((np.abs(out - py) <= 2 * BOUND * scale) | (np.isnan(out) & np.isnan(py))), name
         checked += 1
     assert checked == len(kernel_arguments(key))

@@ -1,7 +1,8 @@
 """Every numerical bound in tests/ says where it comes from (tests/README.md, "Bounds").
 
 A statement "has a bound" when it is an ``assert``, a call of a comparison helper (approx,
-isclose, allclose, assert_allclose, ...) or a module-level UPPER_CASE constant, and its code
+isclose, allclose, assert_allclose, ...) or a module-level constant named like a tolerance
+(BOUND, ..._TOL, ..._LIMIT, ...), and its code
 (strings and comments removed) holds a float literal (1e-13, 0.2, 5.) or a tolerance keyword
 (rel=, abs=, atol=, rtol=, tol=).  Such a statement must carry a tag, on one of its own lines or
 in the comment block directly above it:
@@ -29,6 +30,8 @@ FLOAT = re.compile(r"(?<![\w.])(?:\d+\.\d*(?:e[-+]?\d+)?|\.\d+(?:e[-+]?\d+)?|\d+
 TOLERANCE_KW = re.compile(r"\b(?:rel|abs|atol|rtol|tol)\s*=")
 HELPERS = {"approx", "isclose", "allclose", "assert_allclose", "assert_array_almost_equal", "assert_almost_equal"}
 TAG = re.compile(r"#.*\b(?:bound|exact)\s*:", re.I)
+#: module-level constants named like a tolerance (inputs such as MU = 3.986e14 are not bounds)
+TOLERANCE_NAME = re.compile(r"BOUND|TOL|LIMIT|THRESH|MARGIN|BAND|ULP")
 
 
 def _code_only(text: str) -> str:
@@ -53,8 +56,9 @@ def _statements(tree):
             name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", "")
             if name in HELPERS:
                 yield node
-    for node in tree.body:                                  # module-level constants
-        if isinstance(node, ast.Assign) and all(isinstance(t, ast.Name) and t.id.isupper() for t in node.targets):
+    for node in tree.body:                                  # module-level tolerance constants
+        if isinstance(node, ast.Assign) and all(isinstance(t, ast.Name) and TOLERANCE_NAME.search(t.id)
+                                                for t in node.targets):
             if isinstance(node.value, ast.Constant) and isinstance(node.value.value, float):
                 yield node
 
@@ -100,7 +104,7 @@ def test_the_check_finds_an_untagged_bound(tmp_path):
     f = tmp_path / "t.py"
     f.write_text("def t():\n    assert abs(x) < 1e-13\n    # bound: model 4 u\n    assert abs(y) < 1e-13\n"
                  "    assert z == approx(1.0, rel=1e-15)   # exact: same operations\n"
-                 "TOL = 3e-14\n")
+                 "TOL = 3e-14\nMU = 3.986e14\n")
     bad = untagged([f])
     assert len(bad) == 2 and ":2:" in bad[0] and ":6:" in bad[1], bad
 

@@ -105,7 +105,7 @@ def test_map_csv_equals_the_runtime_map_point_for_point(cli_map):
         got = np.array([float(v) for v in cols[name]])
         np.testing.assert_array_equal(got, ref.ravel(), err_msg=name)     # repr: exact round trip
     assert {float(v) for v in cols["mu"]} == {smap.mu} and {float(v) for v in cols["eps"]} == {smap.eps}
-    assert {float(v) for v in cols["m"]} == {1.0}
+    assert {float(v) for v in cols["m"]} == {1.0}                      # exact: repr round trip of the input
     np.testing.assert_array_equal(np.array(cols["physical"], int), smap.physical.ravel().astype(int))
     np.testing.assert_array_equal(np.array(cols["stable"], int), smap.stable.ravel().astype(int))
     # the case has non-physical points (sigma_x < -1), stable and unstable physical points
@@ -198,9 +198,11 @@ def test_point_json_equals_the_kernels_and_the_eigenvalues_of_D(wgx_py):
     eps = 0.2 * C.A_E ** 2
     Re = solve_Re(C.GM1, C.OMEGA_E, eps, 1.0, 5e3, 6e3, 9e3)
     assert d["Re"] == Re and d["inputs"]["eps"] == eps
+    # exact: the CLI calls the same kernel on the same floats (the scalar path, math.sqrt)
     assert d["Omega_e"] == math.sqrt(wgx_py.omega_e_squared(C.GM1, Re, eps, 1.0, 5e3, 6e3, 9e3))
     co = wgx_py.equilibrium_char_coeffs(C.GM1, Re, eps, 1.0, 5e3, 6e3, 9e3)
     assert [d["coefficients"][k] for k in ("A2", "A0", "B4", "B2", "B0")] == [float(v) for v in co]
+    # exact: the same kernel on the same floats
     assert d["linearly_stable"] is True and d["linearly_stable"] == wgx_py.linearly_stable(C.GM1, Re, eps, 1.0, 5e3, 6e3, 9e3)
     # the roots s^2 against the 50-digit roots of the derived characteristic polynomial of D (35)
     # (runtime.wang_gui_xu.reference: the Omega-free derived coefficients in mpmath, no code shared
@@ -244,7 +246,11 @@ def test_point_negative_K_reports_both_roots():
     assert other is not None and other < d["Re"] and d["Re_inside_planet"] is True
     K = (6e11 + 9e11 - 2 * 5e11) + (-0.18) * C.A_E ** 2
     x, k = other / Rk, 1.5 * K / Rk ** 2
-    assert abs(x ** 5 - x ** 2 - k) <= 4e-16 * (x ** 2 + abs(k))         # a root, to rounding
+    u = 2.0 ** -53
+    # bound: model, brentq's guarantee |x - x*| <= xtol + rtol |x| (xtol 1e-15, rtol 4 eps: the
+    # CLI's call) moves g by |g'| times that, plus the rounding of g here, 4u (x^5 + x^2 + |k|)
+    assert abs(x ** 5 - x ** 2 - k) <= (abs(5 * x ** 4 - 2 * x) * (1e-15 + 8 * u * x)
+                                        + 4 * u * (x ** 5 + x ** 2 + abs(k)))
     assert "two positive roots" in d["Re_why"]
 
 
@@ -252,6 +258,7 @@ def test_point_given_re_gives_omega_from_17(wgx_py):
     from runtime.wang_gui_xu import constants as C
     d = run_json(["wang-gui-xu", "point", "--J2", "0.2", "--Ixx", "5e3", "--Iyy", "6e3", "--Izz", "9e3", "--re", "7e6"])
     eps = 0.2 * C.A_E ** 2
+    # exact: the given R_e, and the same kernel on the same floats
     assert d["Re"] == 7e6 and d["Omega_e"] == math.sqrt(wgx_py.omega_e_squared(C.GM1, 7e6, eps, 1.0, 5e3, 6e3, 9e3))
     assert d["Re_source"].startswith("given")
 
@@ -303,9 +310,12 @@ def test_point_masses_give_the_poinsot_integrals():
             exact = float(sp.N(val, 30))
             assert math.isfinite(exact), name
             worst = max(worst, abs(d["coefficients"][name] - exact))
-    assert worst <= 2e-16
-    assert d["coefficients"]["C_3_1"] == 0.0 and d["coefficients"]["C_3_3"] != 0.0   # symmetry zero exact
-    assert max(abs(v) for v in d["assumption_checks"].values()) <= 2e-16          # measured 9.2e-17 (rounding of exact zeros)
+    # bound: measured 5.6e-17 (AVX-512, AVX2, noAVX2) x 4.5 (coefficients of size <= 0.3: sums of
+    # nine point masses' degree-<= 6 monomials)
+    assert worst <= 2.5e-16
+    assert d["coefficients"]["C_3_1"] == 0.0 and d["coefficients"]["C_3_3"] != 0.0   # exact: symmetry zero
+    # bound: measured 9.2e-17 (AVX-512), 1.04e-16 (AVX2, noAVX2) x 4.8: rounding of exact zeros
+    assert max(abs(v) for v in d["assumption_checks"].values()) <= 5e-16
     assert len(d["solutions"]) == 6
 
 

@@ -79,10 +79,13 @@ int main() {
     assert r.returncode == 0 and r.stderr == "", r.stderr
     w, p2, f = (float(x) for x in subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split())
     wgx, be, dm = (load_python(m) for m in ("wang_gui_xu", "barkin_elipe", "de_moraes"))
+    # exact: (three asserts) the numpy modules' scalar path runs the same operations in the same
+    # order through the same libm (math) as the C objects compiled with contraction off
     assert w == float(wgx.omega_e_squared(3.986005e14, 7.0e6, 2.0e13, 1.0, 5e3, 6e3, 7e3))
     c = np.zeros(22)
     c[0], c[3] = 0.3, 0.01
-    assert p2 == float(be.series_coefficients_packed(0.7, 0.25, c)[3])
+    assert p2 == float(be.series_coefficients_packed(0.7, 0.25, c)[3])       # exact: as above
+    # exact: as above
     assert f == float(dm.gravity_gradient_F1(0.3, 1.0, 0.2, 0.1, 0.4, 0.5, 0.0, 0.1, 0.2, 1.0, 0.01, 0.5, 1.0, 1.2, 1.5, 1.0))
 
 

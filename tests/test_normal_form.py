@@ -22,7 +22,6 @@ Helper: the relation checked in (b) and stated in runtime.normal_form is D0 = -D
 """
 import math
 import random
-import time
 from functools import lru_cache
 
 import mpmath
@@ -972,18 +971,13 @@ def test_invariance_under_linear_symplectic_change():
     assert max(abs(n0[k] - n1[k]) for k in n0) < 1.7e-14 * scale
 
 
-def test_timings_orders_4_6_8():
-    """Dense H (all monomials of degrees 2..N): the targets are < 1 s for orders 4 and 6 and
-    ~2 s for order 8 (pure Python); asserted with a 3x margin for loaded machines."""
-    times = {}
+def test_dense_orders_4_6_8_give_every_action_monomial():
+    """Dense H (all monomials of degrees 2..N): the normal form has every action monomial
+    I1^m1 I2^m2, 1 <= m1 + m2 <= N/2, and nothing else.  (Its cost is a benchmark, not a test:
+    `make bench`, de Moraes section, "normaliser".)"""
     for N in (4, 6, 8):
-        tay = _random_dense_taylor(N)
-        t0 = time.perf_counter()
-        n = normal_form(tay, N)
-        times[N] = time.perf_counter() - t0
-        assert len(n) == sum(k + 1 for k in range(1, N // 2 + 1))
-    print("normal_form timings: " + ", ".join(f"order {k}: {v:.3f} s" for k, v in times.items()))
-    assert times[4] < 1.0 and times[6] < 1.0 and times[8] < 6.0
+        n = normal_form(_random_dense_taylor(N), N)
+        assert sorted(n) == sorted((m1, d - m1) for d in range(1, N // 2 + 1) for m1 in range(d + 1))
 
 
 # --------------------------------------------------------------------------- (e)

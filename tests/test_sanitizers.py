@@ -155,7 +155,7 @@ def test_no_sanitizer_report_and_documented_results(sanitized_runs, module):
             if not math.isnan(g):
                 continue
             if rtype == "int":
-                assert y[0] == 0.0, f"{name}: a NaN {col_of[j]} must give 0 (predicate)"
+                assert y[0] == 0.0, f"{name}: a NaN {col_of[j]} must give 0 (predicate)"  # exact: documented 0
             else:
                 ok = np.isnan(y) | (y == base)
                 assert ok.all(), f"{name}: NaN in {col_of[j]} neither propagates nor is ignored"

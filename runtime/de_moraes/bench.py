@@ -85,6 +85,23 @@ def normaliser_times(orders=(4, 6, 8), repeat=3):
     return out, ST.available_order()
 
 
+def dense_normaliser_times(orders=(4, 6, 8), repeat=3, seed=3):
+    """The normaliser's worst case: every monomial of degrees 2..N present (random coefficients,
+    a stable non-resonant H2 with omega ~ 1.3, 0.7); targets < 1 s for orders 4 and 6, ~2 s for 8."""
+    import random
+    from ..normal_form import normal_form
+    from derive.core import lie_series as ls
+    out = {}
+    for N in orders:
+        rng = random.Random(seed)
+        H = {(2, 0, 0, 0): 0.65, (0, 2, 0, 0): 0.65, (0, 0, 2, 0): 0.35, (0, 0, 0, 2): 0.35}
+        for d in range(2, N + 1):
+            for e in ls.monomials(4, d):
+                H[e] = H.get(e, 0.0) + (0.05 if d == 2 else 0.5) * rng.uniform(-1, 1)
+        out[N], _ = best_time(lambda: normal_form(H, N), repeat)
+    return out
+
+
 def verdict_time():
     from . import satellites as S, stability as ST
     sat = S.paper_satellite(4)
@@ -146,6 +163,9 @@ def main(argv=None):
         grow = f"  x {t / prev:.1f} vs previous" if prev else ""
         print(f"    order {order}: {t * 1e3:8.2f} ms{grow}")
         prev = t
+    dense = dense_normaliser_times(orders=(4, 6) if a.quick else (4, 6, 8))
+    print("  normaliser, dense H (every monomial of degrees 2..N; targets 1 s, 1 s, 2 s): "
+          + ", ".join(f"order {k}: {v:.3f} s ({v / (2.0 if k == 8 else 1.0):.2f} x target)" for k, v in dense.items()))
     ts, nfound, tp = verdict_time()
     print(f"\n  one full verdict, Table 4 satellite at its printed L1: search {ts:.2f} s (200 starts, {nfound} regular "
           f"equilibria: none exist), one point analysed {tp * 1e3:.2f} ms")

@@ -35,14 +35,18 @@ def test_series_error_csv_shows_the_orders(figures):
     for k in (1, 2, 3):
         e0, e1 = rows[0][0], rows[1][0]
         slope = math.log(rows[1][k] / rows[0][k]) / math.log(e1 / e0)
-        assert abs(slope - (k + 1)) < 0.05, (k, slope)        # smallest e: asymptotic
+        # bound: decision midpoint between the order k + 1 of a right e^k series and the k of a
+        # wrong one (measured within 0.03 at the smallest e, mpmath: every environment alike)
+        assert abs(slope - (k + 1)) < 0.5, (k, slope)
 
 
 def test_mu_c_printed_matches_the_published_value(figures):
     _, err = figures
     line = next(x for x in err.splitlines() if "mu_c =" in x)
     mu_c = float(line.split("mu_c =")[1].split()[0])
-    assert abs(mu_c - 0.0109136676) < 1e-10       # printed to 10 decimals (measured 7.7e-11)
+    # bound: the print's rounding, one unit of its 10th decimal (Deprit & Deprit-Bartholome's
+    # 0.0109136676 is truncated: measured 7.7e-11 above it, tests/test_normal_form.py)
+    assert abs(mu_c - 0.0109136676) < 1e-10
 
 
 def test_bench_quick():
@@ -53,4 +57,4 @@ def test_bench_quick():
                  "sympy.lambdify", "agreement numpy vs lambdify"):
         assert text in p.stdout, text
     agree = float(p.stdout.split("agreement numpy vs lambdify")[1].split(":")[1].split()[0])
-    assert agree < 5e-15                                    # measured 1.5e-15
+    assert agree < 6e-15      # bound: measured 1.5e-15 (AVX-512, AVX2, noAVX2) x 4

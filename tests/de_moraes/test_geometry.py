@@ -87,4 +87,6 @@ def test_maccullagh_is_the_second_order_potential_of_a_real_body():
         gg = float(exact) + Mv / R                 # beyond the point-mass term
         errs.append(abs((approx + Mv / R) - gg) / abs(gg))
     orders = [np.log(errs[j] / errs[j + 1]) / np.log(2) for j in range(2)]
-    assert all(abs(o - 2) < 0.05 for o in orders), (errs, orders)
+    # bound: decision midpoint between the order 2 of the right second-order potential and the 1
+    # below it (measured within 0.03); the errors (>= 1e-4) are far above rounding (~1e-11)
+    assert all(abs(o - 2) < 0.5 for o in orders), (errs, orders)

@@ -26,8 +26,9 @@ POINTS = [
     (0.31, 1.2, -0.45, 1.1, -0.7, 2.3, 0.9, -1.3, 0.5, 1.3, 0.05, 0.8, 1.0, 1.3, 1.7, 2.0),
 ]
 KERNELS = ["gravity_gradient_F1", "hamiltonian", "equations_of_motion", "hessian", "derivatives3", "derivatives4"]
-#: measured maximum errors relative to the output scale: F1 2.3e-15, F 3.8e-16, equations of
-#: motion 9.5e-16, Hessian 6.3e-16, 3rd derivatives 9.3e-16, 4th 7.5e-16; bound:
+#: bound: measured x 4.3 -- maximum errors relative to the output scale (AVX-512, AVX2, noAVX2
+#: alike): F1 2.3e-15, F 3.8e-16, equations of motion 9.5e-16, Hessian 6.3e-16, 3rd derivatives
+#: 9.3e-16, 4th 7.5e-16
 BOUND = 1e-14
 
 
@@ -132,14 +133,16 @@ def test_normal_form4_kernel_against_the_numeric_normaliser(dm_py, dm_c):
         ks = kovalev_savchenko(taylor, order=4)
         b11, b12, b22, D0 = (float(x) for x in dm_py.normal_form4(a1, a2, h3, h4))
         # the numeric normaliser orders the modes by frequency (omega1 >= omega2): here |a1| > |a2|
-        assert ks.alpha[0] == pytest.approx(a1, rel=5e-16, abs=0)      # measured 1.5e-16
-        assert ks.alpha[1] == pytest.approx(a2, rel=5e-16, abs=0)
+        # bound: model, 9 u: the frequencies from the invariants of J P (trace, determinant,
+        # quadratic formula, square roots; runtime.normal_form._eigenvalues) -- measured 1.5e-16
+        assert ks.alpha[0] == pytest.approx(a1, rel=1e-15, abs=0)
+        assert ks.alpha[1] == pytest.approx(a2, rel=1e-15, abs=0)       # bound: model (above)
         want = (ks.beta[0][0], ks.beta[0][1], ks.beta[1][1], ks.D0)
         scale = max(abs(x) for x in want)
         worst = max(worst, max(abs(g_ - w_) for g_, w_ in zip((b11, b12, b22, D0), want)) / scale)
         out = np.zeros(4)
         fn(a1, a2, np.ascontiguousarray(h3).ctypes.data_as(dp), np.ascontiguousarray(h4).ctypes.data_as(dp),
            out.ctypes.data_as(dp))
-        assert np.array_equal(out, np.array([b11, b12, b22, D0]))
+        assert np.array_equal(out, np.array([b11, b12, b22, D0]))   # exact: C == numpy scalar path (same libm, order)
     print(f"normal_form4 vs normaliser: max error / scale = {worst:.2e}")
-    assert worst < 1e-14                          # measured 2.2e-15
+    assert worst < 1e-14       # bound: measured 2.2e-15 (AVX-512, AVX2, noAVX2) x 4.5
