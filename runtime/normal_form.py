@@ -64,9 +64,13 @@ n_20 = A/2, n_11 = B, n_02 = C/2, alpha = (omega1, -omega2), so
 D0 = -(A omega2^2 + 2 B omega1 omega2 + C omega1^2)/2 = -D_Arnold/2 (checked on L4 in
 tests/test_normal_form.py).
 
-Kovalev-Savchenko theorem (de Moraes Section 6)
------------------------------------------------
-Lyapunov stable if (1) the eigenvalues of A are purely imaginary and simple, (2)
+Kovalev-Savchenko theorem (de Moraes Section 6), and the energy case
+--------------------------------------------------------------------
+A definite H2 (P positive or negative definite) makes the equilibrium Lyapunov stable by
+Dirichlet's theorem (the energy is a Lyapunov function), whatever the resonances:
+``kovalev_savchenko`` returns stable = True with that reason first, and lists the resonances of
+order <= 4, the 1:1 (double frequency) included.  Otherwise the theorem: Lyapunov stable if
+(1) the eigenvalues of A are purely imaginary and simple, (2)
 k1 alpha1 + k2 alpha2 != 0 for 0 < |k1| + |k2| <= 4, (3) D0 != 0.  ``kovalev_savchenko``
 returns stable = True when all hold, False when A has an eigenvalue with a non-zero real part
 (linear instability), None when the theorem is silent (zero or double frequency, a resonance
@@ -474,7 +478,11 @@ def kovalev_savchenko(taylor, order: int = 4, tol: float = _DEFAULT_TOL) -> Kova
     order = _check_order(order)
     if order < 4:
         raise InputError(f"order must be >= 4 for the Kovalev-Savchenko test, got {order}")
-    lin = linear_normal_form(hessian(tay), tol)
+    P = hessian(tay)
+    energy = _definite(P, tol)
+    if energy:
+        return _energy_verdict(tay, P, energy, order, tol)
+    lin = linear_normal_form(P, tol)
     if lin.kind == "unstable":
         return KovalevSavchenko(False, lin.reason, lin.eigenvalues)
     if lin.kind == "degenerate":
@@ -506,6 +514,46 @@ def kovalev_savchenko(taylor, order: int = 4, tol: float = _DEFAULT_TOL) -> Kova
     return KovalevSavchenko(True, "Kovalev-Savchenko conditions hold: simple imaginary "
                             "eigenvalues, no resonance of order <= 4, "
                             f"D0 = {_num(D0)} != 0", **common)
+
+
+def _definite(P: np.ndarray, tol: float) -> int:
+    """+1 (-1) if the Hessian P is positive (negative) definite beyond ``tol`` relative to its
+    largest eigenvalue, 0 otherwise (eigvalsh of the symmetric P)."""
+    ev = np.linalg.eigvalsh(P)
+    scale = float(np.max(np.abs(ev)))
+    if scale == 0.0:
+        return 0
+    if np.all(ev > tol * scale):
+        return 1
+    if np.all(ev < -tol * scale):
+        return -1
+    return 0
+
+
+def _energy_verdict(tay, P, sign, order, tol) -> KovalevSavchenko:
+    """Definite H2: Lyapunov stable by Dirichlet's theorem (H itself is a Lyapunov function near
+    the equilibrium), whatever the resonances; they are listed, the 1:1 (double frequency) among
+    them.  The normal form is computed when it exists (no resonance of order <= 3, simple
+    frequencies), for information."""
+    lams = _eigenvalues(P)
+    w1, w2 = sorted([abs(l.imag) for l in lams[0::2]], reverse=True)
+    alpha = (sign * w1, sign * w2)
+    res4 = resonances(alpha, 4, tol)
+    reason = (f"energy: H2 is {'positive' if sign > 0 else 'negative'} definite, a Lyapunov function "
+              "(Dirichlet): stable whatever the resonances"
+              + (f" (resonances {res4} listed)" if res4 else ""))
+    common = dict(eigenvalues=lams, frequencies=(w1, w2), signs=(sign, sign), alpha=alpha, resonances=res4)
+    if res4 and any(abs(k1) + abs(k2) <= 3 for k1, k2 in res4):
+        return KovalevSavchenko(True, reason, **common)
+    lin = linear_normal_form(P, tol)
+    if lin.kind != "elliptic":
+        return KovalevSavchenko(True, reason, **common)
+    n = birkhoff(tay, order, tol, check_resonance=False, linear=lin).actions
+    b11, b12, b22 = n.get((2, 0), 0.0), n.get((1, 1), 0.0) / 2.0, n.get((0, 2), 0.0)
+    a1, a2 = lin.alpha
+    D0 = -(b11 * a2 ** 2 - 2.0 * b12 * a1 * a2 + b22 * a1 ** 2)
+    common.update(alpha=lin.alpha, signs=lin.signs, beta=((b11, b12), (b12, b22)), D0=D0)
+    return KovalevSavchenko(True, reason, **common)
 
 
 def _nf6(tay, lin, tol):

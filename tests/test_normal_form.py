@@ -220,7 +220,9 @@ def test_order5_resonances_leave_the_theorem_stable():
             assert r.alpha is not None and nfm.resonances(r.alpha, 5) == [(k1, s * k2)], (w1, w2, s)
             assert nfm.resonances(r.alpha, 4) == []
             assert r.stable is True and r.resonances == [], (w1, w2, s, r.reason)
-            assert "conditions hold" in r.reason
+            # s = +1: H2 definite, stable by the energy (Dirichlet) before the theorem is needed;
+            # s = -1: indefinite, the Kovalev-Savchenko conditions decide
+            assert ("energy" in r.reason) if s == 1 else ("conditions hold" in r.reason), (s, r.reason)
             D0 = -(3 * c1 * w2 ** 2 + 3 * c2 * w1 ** 2) / 2
             cond = (3 * abs(c1) * w2 ** 2 + 3 * abs(c2) * w1 ** 2) / abs(2 * D0)
             # bound: model 64 u cond: cond = the cancellation of (41) (1.2 and 5.6 here); D is
@@ -1016,14 +1018,28 @@ def test_bad_input_messages():
         normal_form(l4_taylor(0.1), 4)
     with pytest.raises(ValueError, match=r"resonance \(k1, k2\) = \(1, -2\)"):
         normal_form(oscillators(1.4, 0.7), 4)
-    r = kovalev_savchenko(oscillators(1.4, 0.7, {(4, 0, 0, 0): 0.1}))
-    assert r.stable is None and r.resonances == [(1, -2)] and "condition 2" in r.reason
-    r = kovalev_savchenko(oscillators(1.0, 1.0))
+    # indefinite H2 (a negative-energy mode): the theorem decides, and is silent here
+    r = kovalev_savchenko(oscillators(1.4, -0.7, {(4, 0, 0, 0): 0.1}))
+    assert r.stable is None and r.resonances == [(1, 2)] and "condition 2" in r.reason
+    r = kovalev_savchenko(oscillators(1.0, -1.0))
     assert r.stable is None and "double frequency" in r.reason
-    r = kovalev_savchenko(oscillators(1.3, 0.7))          # no quartic terms: D0 = 0
+    r = kovalev_savchenko(oscillators(1.3, -0.7))          # no quartic terms: D0 = 0
     assert r.stable is None and "condition 3" in r.reason and r.normal_form6 is not None
-    r = kovalev_savchenko(oscillators(1.3, 0.7, {(1, 3, 0, 0): 0.2}))   # <q p^3> = 0: D0 = 0
+    r = kovalev_savchenko(oscillators(1.3, -0.7, {(1, 3, 0, 0): 0.2}))   # <q p^3> = 0: D0 = 0
     assert r.stable is None and "condition 3" in r.reason
+
+
+def test_definite_H2_is_stable_by_the_energy_whatever_the_resonances():
+    """Dirichlet: a definite H2 is a Lyapunov function.  kovalev_savchenko says True with that
+    reason for omega = (1, 1) (Henon-Heiles' linear part; double frequency), (3, 1) (a 1:3
+    resonance), a negative definite H2, and with D0 = 0; the resonances of order <= 4 are listed,
+    the 1:1 included (exact: the frequencies are the inputs)."""
+    henon_heiles = oscillators(1.0, 1.0, {(2, 0, 1, 0): 1.0, (0, 0, 3, 0): -1.0 / 3})
+    for H, res in ((henon_heiles, [(1, -1), (2, -2)]), (oscillators(3.0, 1.0, {(4, 0, 0, 0): 0.1}), [(1, -3)]),
+                   (oscillators(-1.3, -0.7), []), (oscillators(1.3, 0.7), [])):
+        r = kovalev_savchenko(H)
+        assert r.stable is True and "energy" in r.reason and r.resonances == res, (r.reason, r.resonances)
+        assert r.signs in ((1, 1), (-1, -1))
 
 
 def test_runtime_is_sympy_free():

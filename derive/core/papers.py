@@ -32,6 +32,7 @@ PAPERS = (
     Paper("wang_gui_xu"),
     Paper("barkin_elipe", options=("BE_ORDER",)),
     Paper("de_moraes", options=("DM_E_ORDER", "DM_TAYLOR_ORDER")),
+    Paper("regular_precessions", options=("RP_TAYLOR_ORDER",)),
 )
 
 

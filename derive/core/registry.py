@@ -23,6 +23,9 @@ import mpmath
 import sympy as sp
 
 MATCH, ERRATUM = "match", "erratum"
+#: a derivation whose published form could not be read (no stored source states it): recorded with
+#: the sources looked up, compared with nothing; ``explanation`` says what was searched
+UNVERIFIED = "unverified"
 
 
 @dataclasses.dataclass
@@ -310,6 +313,10 @@ def check(entry):
             assert symbolically_equal(entry, entry.corrected, numeric_first=False), f"{entry.id}: corrected != derived"
             corrected_ok = True
         entry.proof = {"witness": entry.witness is not None, "corrected_equals_derived": corrected_ok}
+    elif entry.verdict == UNVERIFIED:
+        assert entry.explanation, f"{entry.id}: unverified without the sources looked up"
+        assert entry.printed is None and entry.corrected is None, f"{entry.id}: unverified has no print"
+        entry.proof = {"unverified": True}
     else:
         raise ValueError(f"{entry.id}: unknown verdict {entry.verdict}")
     return entry

@@ -11,8 +11,9 @@ import sympy as sp
 from ..core import lie_series as LS
 from ..core.registry import ERRATUM, Entry, check
 from ..printed import de_moraes as PR
-from . import comparisons_a11, geometry, hamiltonian as HM, normal_form as NF, potential
-from .symbols import A, B, C, II2, J2, L1, L2, L3, M, a, l1, l2, l3, mu, phi, psi, r, theta_e
+from ..core import quartic_normal_form as NF
+from . import comparisons_a11, geometry, hamiltonian as HM, potential
+from .symbols import A, B, C, L1, L2, L3, M, a, l1, l2, l3, mu, phi, psi, r, theta_e
 
 POS = {A: (0.5, 2), B: (0.5, 2), C: (0.5, 2), M: (0.5, 2), a: (0.5, 2), mu: (0.5, 2), r: (0.5, 2)}
 
@@ -259,7 +260,7 @@ def section3_6_entries():
                      + ", ".join(str(d) for d in div) + " (each monomial x^j y^m has divisor "
                      "sum alpha_k (m_k - j_k)); the print lacks 3 omega1, 3 omega2 and omega1 + 2 omega2 and repeats "
                      "omega2 + 2 omega1. The closed-form G3 is the kernel normal_form4's input stage; its generic "
-                     "form is in derive/de_moraes/normal_form.py.")))
+                     "form is in derive/core/quartic_normal_form.py.")))
     # (40), (41)
     q1_, p1_, q2_, p2_ = sp.symbols("q1 p1 q2 p2", real=True)
     d11, d12, d22 = sp.symbols("delta11 delta12 delta22")

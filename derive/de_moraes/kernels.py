@@ -124,7 +124,7 @@ def kernels(N=1, taylor_order=4):
 def normal_form4_kernel():
     """beta11, beta12, beta22, D0 of (41) from the signed frequencies and the real cubic and
     quartic Taylor coefficients in symplectic normal coordinates (normal_form.py)."""
-    from . import normal_form as NF
+    from ..core import quartic_normal_form as NF
     nf = NF.quartic_normal_form()
     cubic = Arg("h3", "coefficients of q1^a1 p1^b1 q2^a2 p2^b2, a1+b1+a2+b2 = 3, in the order of the "
                       "components [-]", components=tuple(str(s) for s in NF.H3_SYMBOLS))
@@ -134,7 +134,7 @@ def normal_form4_kernel():
         "Fourth-order Birkhoff normal form of H = alpha1 (q1^2+p1^2)/2 + alpha2 (q2^2+p2^2)/2 + H3 + H4\n"
         "in real symplectic normal coordinates: H = sum alpha/2 R + sum beta/4 R R + O5 (41), and\n"
         "D0 = -(beta11 alpha2^2 - 2 beta12 alpha1 alpha2 + beta22 alpha1^2).  Closed form of the Lie-Hori\n"
-        "steps (24)-(30) for generic H3, H4 (derive/de_moraes/normal_form.py).  Valid without resonance of\n"
+        "steps (24)-(30) for generic H3, H4 (derive/core/quartic_normal_form.py).  Valid without resonance of\n"
         "order <= 4 (alpha1, alpha2 != 0, alpha1 != +-2 alpha2, +-3 alpha2, +-alpha2, alpha2 != +-3 alpha1 ...).",
         [Arg("alpha1", "signed frequency of mode 1 [1/s]"), Arg("alpha2", "signed frequency of mode 2 [1/s]"),
          cubic, quartic],

@@ -117,7 +117,7 @@ def test_normal_form4_kernel_against_the_numeric_normaliser(dm_py, dm_c):
     """normal_form4 (the closed form of (24)-(30) for generic H3, H4) against
     runtime.normal_form.kovalev_savchenko (the general Lie-Hori normaliser) on random inputs in
     real symplectic normal coordinates; and C == numpy."""
-    from derive.de_moraes import normal_form as NF
+    from derive.core import quartic_normal_form as NF
     from runtime.normal_form import kovalev_savchenko
     rng = np.random.default_rng(11)
     dp = ctypes.POINTER(ctypes.c_double)

@@ -1,5 +1,7 @@
-"""Sections 3-6: the normal form to fourth order in closed form, for generic cubic and quartic
-terms (the generic form of (38)-(41)), with the polynomial algebra of derive.core.lie_series.
+"""The fourth-order Birkhoff normal form in closed form, for generic cubic and quartic terms (the
+method of de Moraes et al. 2009, Sections 3-6, the generic form of their (38)-(41)), with the
+polynomial algebra of derive.core.lie_series.  Paper-neutral: the de Moraes kernel normal_form4
+and the regular-precession verdict kernels are built from it.
 
 Input: a 2-degree-of-freedom Hamiltonian in real symplectic normal coordinates
 (q1, p1, q2, p2) (after the linear step (10)-(15)),
@@ -25,7 +27,7 @@ import functools
 
 import sympy as sp
 
-from ..core import lie_series as LS
+from . import lie_series as LS
 
 alpha1, alpha2 = sp.symbols("alpha1 alpha2", real=True)
 CUBIC = tuple(LS.monomials(4, 3))
@@ -64,10 +66,13 @@ def quartic_normal_form():
     H2c = complexify(real_H2())
     H3c = complexify(dict(zip(CUBIC, H3_SYMBOLS)))
     H4c = complexify(dict(zip(QUARTIC, H4_SYMBOLS)))
-    lam = [sp.I * alpha1, sp.I * alpha2]
-    G3, R3 = LS.solve_homological(H3c, lam, is_zero=_exactly_zero)
+    # the divisors are i (k . alpha): solved with the real lambdas (alpha1, alpha2) and divided by
+    # i afterwards, so that i stands as a factor, never inside a sum in a denominator (the
+    # coefficients are then real rational functions of alpha times powers of i)
+    G3r, R3 = LS.solve_homological(H3c, [alpha1, alpha2], is_zero=_exactly_zero)
     if R3:
         raise AssertionError("generic cubic terms have no resonant monomial")
+    G3 = {e: _expand(-sp.I * g) for e, g in G3r.items()}
     br = LS.poisson_bracket(H3c, G3, simplify=_expand)
     resonant = {}
     for e in RESONANT:
