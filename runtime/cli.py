@@ -195,7 +195,12 @@ def check_grid_fits(option: str, n: int, points: int, bytes_per_point: float, di
         raise UsageError(option, f"a grid of {points} points needs about {need / gib:.3g} GiB of memory "
                                  f"({bytes_per_point:g} bytes per point); {avail / gib:.3g} GiB are available, "
                                  f"enough for {option} {n_max} at most")
-    free = shutil.disk_usage(out).free if free_disk is None else free_disk
+    if free_disk is None:
+        probe = Path(out).resolve()
+        while not probe.exists() and probe != probe.parent:     # the nearest existing parent
+            probe = probe.parent
+        free_disk = shutil.disk_usage(probe).free
+    free = free_disk
     disk = points * disk_bytes_per_point
     if disk > free:
         n_max = int(n * math.sqrt(free / disk))

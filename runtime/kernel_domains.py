@@ -39,7 +39,14 @@ def _dm(rng, n, args):
     return v
 
 
-DOMAINS = {"wang_gui_xu": _wgx, "barkin_elipe": _be, "de_moraes": _dm}
+def _rp(rng, n, args):
+    # alpha = C/A in (0, 2], beta = r0/omega0, theta0 in (0, pi) away from the ends (the chart of
+    # each family is regular on the whole family; the conical and hyperboloidal kernels take theta0)
+    return dict(alpha=rng.uniform(0.3, 1.9, n), beta=rng.uniform(-2.0, 2.0, n),
+                theta0=rng.uniform(0.2, math.pi - 0.2, n))
+
+
+DOMAINS = {"wang_gui_xu": _wgx, "barkin_elipe": _be, "de_moraes": _dm, "regular_precessions": _rp}
 
 
 def _points(module, args, rng, n):
@@ -57,9 +64,33 @@ def _points(module, args, rng, n):
 
 
 
-def points(module, args, rng, n):
-    """n in-domain argument rows for a kernel with ``args`` = [(name, width)]: (n, sum of widths)."""
-    return _points(module, args, rng, n)
+def _rp_elliptic(name, X):
+    """Rows of X where the regular-precession normal-form kernel ``name`` is elliptic (its
+    documented domain: b > 0, c > 0, b^2 > 4c; outside it returns NaN by design)."""
+    from .loader import load_python
+    fn = getattr(load_python("regular_precessions"), name)
+    with np.errstate(all="ignore"):
+        b, c = (np.asarray(v, dtype=float) for v in fn(X[:, 0], X[:, 1])[:2])
+    return (b > 0) & (c > 0) & (b * b > 4 * c)
+
+
+#: kernels whose documented domain is smaller than their arguments' ranges: a filter on rows
+RESTRICTED = {("regular_precessions", n): _rp_elliptic
+              for n in ("cylindrical_normal_form", "conical_normal_form", "hyperboloidal_normal_form")}
+
+
+def points(module, args, rng, n, kernel=None):
+    """n in-domain argument rows for a kernel with ``args`` = [(name, width)]: (n, sum of widths).
+    ``kernel`` (its name without prefix) applies the kernel's own domain restriction, if any
+    (RESTRICTED): rows are drawn until n pass."""
+    keep = RESTRICTED.get((module, kernel))
+    if keep is None:
+        return _points(module, args, rng, n)
+    rows = []
+    while sum(len(r) for r in rows) < n:
+        X = _points(module, args, rng, 4 * n)
+        rows.append(X[keep(kernel, X)])
+    return np.vstack(rows)[:n]
 
 
 def kernel_arguments(module):

@@ -187,7 +187,7 @@ def scalar_call_table(module: str, repeat: int = 5, seed: int = 0):
     rows = []
     for name, args in kernel_arguments(module):
         fn = getattr(mod, name)
-        row = points(module, args, rng, 1)[0]
+        row = points(module, args, rng, 1, kernel=name)[0]
         vals, j = [], 0
         for _, w in args:
             vals.append(float(row[j]) if w == 1 else [float(c) for c in row[j:j + w]])

@@ -31,7 +31,8 @@ def pytest_terminal_summary(terminalreporter):
 
 #: fixtures that need a paper's build -> the paper's key
 BUILD_FIXTURES = {"wgx_build": "wang_gui_xu", "wgx_entries": "wang_gui_xu", "be_build": "barkin_elipe",
-                  "be_entries": "barkin_elipe", "dm_build": "de_moraes", "dm_entries": "de_moraes"}
+                  "be_entries": "barkin_elipe", "dm_build": "de_moraes", "dm_entries": "de_moraes",
+                  "rp_build": "regular_precessions", "rp_entries": "regular_precessions"}
 
 
 @pytest.hookimpl(tryfirst=True)
@@ -58,7 +59,7 @@ _BUILDS = {}
 
 #: the order in which the paper groups are scheduled (longest build first; measured cold:
 #: de Moraes ~38 s, Wang-Gui-Xu ~35 s, Barkin & Elipe ~31 s on the AVX2 machine)
-PAPER_BUILD_ORDER = ("de_moraes", "wang_gui_xu", "barkin_elipe")
+PAPER_BUILD_ORDER = ("de_moraes", "wang_gui_xu", "barkin_elipe", "regular_precessions")
 
 
 def paper_build(key):
@@ -82,6 +83,11 @@ def be_build():
 @pytest.fixture(scope="session")
 def dm_build():
     return paper_build("de_moraes")
+
+
+@pytest.fixture(scope="session")
+def rp_build():
+    return paper_build("regular_precessions")
 
 
 @pytest.fixture(scope="session")

@@ -50,8 +50,9 @@ harmonics by ~delta: two passes take it from O(shift / nu) to O(error / nu)).
 
 Fit and error model
 -------------------
-Runs: the actions s (i b1, j b2), i, j in 1..3 (9 runs), at the two scales s = 1 and s = 2,
-integrated as one stacked system (DOP853, rtol, atol = rtol x the run's amplitude): the same
+Runs: from z0 = sqrt(I1) a1 + sqrt(I2) a2 (a_k = Re v_k scaled to linear action 1: both modes
+at phase 0) with the actions s (i b1, j b2), i, j in 1..3 (9 runs), at the two scales s = 1 and
+s = 2, integrated as one stacked system (DOP853, rtol, atol = rtol x the run's amplitude): the same
 steps for every run, so the integrator's phase error of the linear flow, the same for every run,
 goes into the fitted intercept.  Per mode and scale: least squares of nu_k on (1, I1, I2, I1^2,
 I1 I2, I2^2), the intercept (alpha_k refitted; its distance from alpha_k is reported), N_k1,
@@ -61,9 +62,12 @@ N_k2 and the O(I^2) terms.  Errors of N (scale 1), in ``error``:
   standard error of N from the residuals of the fit (9 runs, 6 parameters);
 and N12, N21 are two measurements of n11 from different modes (equal for a Hamiltonian flow:
 ``asymmetry`` is a check of the whole).  ``D0_error`` = alpha2^2 e11/2 + |alpha1 alpha2| (e12 +
-e21)/2 + alpha1^2 e22/2.  What it does not contain: a leakage that varies smoothly with I (a
-combination frequency through the window: ``leak`` x its amplitude), the bias of the O(I^2)
-terms beyond the fitted ones.
+e21)/2 + alpha1^2 e22/2.  Limits: the truncation estimate is asymptotic (exact to relative O(s);
+on the closed forms of tests/test_frequency_shift.py the actual error is <= 1.23 x ``error``,
+hence the factor 3 of the tests); a leakage that varies smoothly with I (a combination frequency
+through the window: ``leak`` x its amplitude) is not in ``error`` and must be made small by the
+window (``leak`` is reported for that).  Cost: the integration covers m2 T2 + p m1 T1 (one slow
+period for the satellite: 2534 DOP853 steps of the 36-run stacked system, ~1.3 s).
 """
 from __future__ import annotations
 
@@ -75,6 +79,10 @@ from scipy.integrate import solve_ivp
 
 J = np.array([[0.0, 1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0], [0.0, 0.0, -1.0, 0.0]])
 GRID = tuple((i, j) for i in (1, 2, 3) for j in (1, 2, 3))
+#: the window and tolerance for omega1 >> omega2 (de Moraes' satellite, Table 6: 155; validated at
+#: 61.8 in tests/test_frequency_shift.py): one slow period, 16 slow nodes, four one-period fast
+#: boxes of 8 nodes (6 nodes alias: measured, n20 of the satellite off by 1e-3), rtol 1e-11
+WIDELY_SEPARATED = dict(rtol=1e-11, slow_periods=1, slow_nodes=16, fast_periods=1, fast_nodes=8, fast_boxes=4)
 #: the combinations k1 nu1 + k2 nu2 whose leakage is reported (both non-zero, order <= 4)
 MIXED = tuple((k1, k2) for k1 in range(1, 4) for k2 in range(-3, 4) if k2 and k1 + abs(k2) <= 4)
 

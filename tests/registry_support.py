@@ -1,5 +1,5 @@
 """What the registry tests of every paper assert about an entry checked by its build."""
-from derive.core.registry import MATCH
+from derive.core.registry import MATCH, UNVERIFIED
 
 
 def assert_proved(e):
@@ -11,6 +11,8 @@ def assert_proved(e):
         # bound: model, both sides evaluated to 40 digits at the same points: equal expressions
         # differ by rounding (<= 1e-38 relative), a wrong one by far more (registry DIFFER_RTOL)
         assert e.proof["numeric_difference"] <= (e.tolerance if e.kind == "value" else 1e-38)
+    elif e.verdict == UNVERIFIED:
+        assert e.proof == {"unverified": True} and e.explanation
     else:
         assert e.proof["witness"] and e.witness is not None
         assert e.proof["corrected_equals_derived"] in (True, None)

@@ -80,7 +80,7 @@ def test_numpy_against_50_digit_evaluation(key, name):
     args = dict(kernel_arguments(key))[name]
     fn = getattr(load_python(key), name)
     rng = np.random.default_rng(31)
-    X = points(key, args, rng, N_POINTS)
+    X = points(key, args, rng, N_POINTS, kernel=name)
     worst = 0.0
     for row in X:
         vals, call, j = {}, [], 0
@@ -113,12 +113,12 @@ def test_c_batch_forms_equal_numpy_bitwise(key):
     (tests/libm_parity.py; else within twice the 50-digit bound)."""
     lib = load_c_library(key)
     mod = load_python(key)
-    prefix = {"wang_gui_xu": "wgx_", "barkin_elipe": "be_", "de_moraes": "dm_"}[key]
+    prefix = {"wang_gui_xu": "wgx_", "barkin_elipe": "be_", "de_moraes": "dm_", "regular_precessions": "rp_"}[key]
     dp = ctypes.POINTER(ctypes.c_double)
     rng = np.random.default_rng(37)
     checked = 0
     for name, args in kernel_arguments(key):
-        X = points(key, args, rng, 500)
+        X = points(key, args, rng, 500, kernel=name)
         n = X.shape[0]
         cols, j = [], 0
         for a, w in args:

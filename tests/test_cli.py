@@ -52,7 +52,7 @@ def run_json(argv):
 # ------------------------------------------------------------------ help
 
 ACTIONS = [("wang-gui-xu", "map"), ("wang-gui-xu", "point"), ("barkin-elipe", "solutions"),
-           ("de-moraes", "verdict")]
+           ("de-moraes", "verdict"), ("regular-precessions", "verdict"), ("regular-precessions", "map")]
 
 
 @pytest.mark.parametrize("paper,action", ACTIONS)
@@ -151,7 +151,7 @@ def test_map_too_large_for_memory_is_refused_before_allocating(tmp_path):
     assert status == 2 and out == "" and "Traceback" not in err
     last = err.strip().splitlines()[-1]
     assert "--n: a grid of 10000000000 points needs about" in last and "enough for --n" in last, last
-    assert time.perf_counter() - t0 < 10 and list((tmp_path / "m").iterdir()) == []
+    assert time.perf_counter() - t0 < 10 and not (tmp_path / "m").exists()    # checked before anything is made
 
 
 def test_grid_check_names_memory_and_disk_limits(tmp_path):
@@ -428,6 +428,39 @@ def test_an_internal_failure_is_not_a_usage_error(monkeypatch):
     assert status == 1 and "internal error" in err and "Traceback" in err and "Array must not" in err
 
 
+# ------------------------------------------------------------------ regular-precessions
+
+def test_rp_verdict_json_is_the_runtime_verdict():
+    from runtime.regular_precessions import verdict as V
+    for fam, a, b in (("cylindrical", 0.9, 1.0), ("conical", 1.4, 0.5), ("hyperboloidal", 1.5, 0.3),
+                      ("conical", 1.0, 2.0), ("cylindrical", 0.5, 1.0)):
+        d = run_json(["regular-precessions", "verdict", "--family", fam, "--alpha", a, "--beta", b])
+        v = V.verdict(fam, a, b)
+        # exact: the same computation on the same floats
+        assert (d["region"], d["stable"], d["reason"]) == (v.region, v.stable, v.reason)
+        assert d["D0"] == v.D0 and (d["frequencies"] is None) == (v.frequencies is None)
+
+
+def test_rp_map_csv_equals_the_runtime_map_and_the_c_backend(tmp_path):
+    from runtime.regular_precessions import verdict as V
+    from runtime.regular_precessions.maps import precession_map
+    for backend in ("python", "c"):
+        status, out, err = run(["regular-precessions", "map", "--family", "hyperboloidal", "--n", "21",
+                                "--alpha-range", "0.3", "1.9", "--beta-range", "-1", "1", "--backend", backend,
+                                "--out", tmp_path / backend, "-q"])
+        assert status == 0, err
+        rows = list(csv.reader(open(tmp_path / backend / "map.csv")))
+        assert rows[0] == ["alpha", "beta", "region", "omega1", "omega2", "D0", "stable"] and len(rows) == 1 + 21 * 21
+        assert sorted(p.name for p in (tmp_path / backend).iterdir()) == ["map.csv", "map.png"]
+    ref = precession_map("hyperboloidal", (0.3, 1.9), (-1, 1), 21, backend="python")
+    py = list(csv.reader(open(tmp_path / "python" / "map.csv")))[1:]
+    c = list(csv.reader(open(tmp_path / "c" / "map.csv")))[1:]
+    assert [r[2] for r in py] == [V.REGIONS[int(k)] for k in ref.region.ravel()]
+    assert [float(r[0]) for r in py] == [float(x) for x in ref.alpha.ravel()]        # exact: repr round trip
+    assert [(r[2], r[6]) for r in py] == [(r[2], r[6]) for r in c]                      # exact: same verdicts
+    assert len({r[2] for r in py}) >= 3                                                  # not a uniform map
+
+
 # ------------------------------------------------------------------ bad input
 
 def assert_usage_error(argv, option, rule):
@@ -480,6 +513,12 @@ BAD = [
     (["de-moraes", "verdict", "--L1", "1", "--starts", "2", "--point", "0.5", "1", "1", "0", "0"], "--point", "|L3| must be < L2"),
     (["de-moraes", "verdict", "--point", "1", "2", "0"], "--point", "expected 5 arguments"),
     (["wang-gui-xu"], "ACTION", "required"),
+    (["regular-precessions", "verdict", "--family", "cylindrical", "--alpha", "3", "--beta", "1"], "--alpha", "(0, 2]"),
+    (["regular-precessions", "verdict", "--family", "sideways", "--alpha", "1", "--beta", "1"], "--family", "must be one of"),
+    (["regular-precessions", "verdict", "--family", "conical", "--alpha", "1"], "--beta", "required"),
+    (["regular-precessions", "verdict", "--family", "conical", "--alpha", "1", "--beta", "nan"], "--beta", "finite"),
+    (["regular-precessions", "map", "--family", "conical", "--alpha-range", "1.5", "0.5"], "--alpha-range", "LO < HI"),
+    (["regular-precessions", "map", "--family", "conical", "--n", "100000"], "--n", "enough for --n"),
 ]
 
 

@@ -41,9 +41,9 @@ from tests import frequency_shift as FS
 
 W1, W2 = 1.0, 0.0161803            # omega1 / omega2 = 61.8, no resonance of order <= 60
 C1, C2, C12, B = 0.11, -0.07, 0.05, 0.1     # normalised: c Q^4 etc.
-BASE = (1e-4, 1e-4)
+BASE = (5e-5, 5e-5)
 #: the window and tolerance of the satellite's measurement (tests/de_moraes/test_runtime.py)
-WINDOW = dict(rtol=1e-11, slow_nodes=16, fast_nodes=8, fast_boxes=4)
+WINDOW = FS.WIDELY_SEPARATED
 
 
 def unnormalised(w1, w2, extra):
@@ -133,12 +133,12 @@ def test_substitution_is_symplectic_and_mixes():
     """The change of variables of "combined-mixed" is symplectic and mixes the modes (its Hessian
     is full), so the eigenvectors are generic there."""
     S = _symplectic()
-    # bound: model 16 u |S|^2 (|S| <= 2.3 here): expm of a 4 x 4 Hamiltonian matrix, a few
-    # roundings per entry of S^T J S
-    assert np.abs(S.T @ FS.J @ S - FS.J).max() < 16 * 2.0 ** -53 * 2.3 ** 2 * 4
+    # bound: model 64 u |S|^2 (|S| = 1.40 here): expm of a 4 x 4 Hamiltonian matrix (a few u
+    # relative per entry), then 4-term dot products; measured 2.2e-16 (AVX2, noAVX2)
+    assert np.abs(S.T @ FS.J @ S - FS.J).max() < 64 * 2.0 ** -53 * 1.4 ** 2
     P = FS.hessian(CASES["combined-mixed"][0])
     # bound: closed form: the off-diagonal blocks of P vanish only for a block-diagonal S; here
-    # they are O(|S - I|) = O(0.3), far above 0.05
+    # they are O(|S - I|) (measured 0.35), far above 0.05
     assert np.abs(P[:2, 2:]).max() > 0.05
 
 
@@ -147,9 +147,10 @@ def test_linear_modes_signs_and_alpha(measured, name):
     """Energy signs, omega1 > omega2 and alpha = s omega (the conventions of runtime/normal_form.py)."""
     r = measured[name]
     assert r.signs == CASES[name][2]
-    # bound: model 64 u omega1 cond: eigenvalues of a 4 x 4 matrix by LAPACK (backward stable,
-    # O(10 u |A|)), the condition of a simple eigenvalue of J P at most |S|^2 = 5 after the
-    # symplectic change; measured <= 2e-16 relative (AVX2, noAVX2)
+    # bound: model 64 u |A| cond / omega2: eigenvalues of a 4 x 4 matrix by LAPACK (backward
+    # stable, O(10 u |A|), |A| <= 1), the condition of a simple eigenvalue of J P at most |S|^2 < 5
+    # after the symplectic change, relative to omega2 = 0.016; measured <= 1.3e-15 relative
+    # (AVX2, noAVX2)
     assert r.omega == pytest.approx((W1, W2), rel=64 * 2.0 ** -53 * 5 / W2, abs=0)
     assert r.alpha == (r.signs[0] * r.omega[0], r.signs[1] * r.omega[1])
 
@@ -167,20 +168,24 @@ def test_coefficients_against_closed_forms(measured, name):
     for key, g, x, e in zip(("n20", "n11", "n02"), got, exact, errs):
         print(f"{name} {key}: measured {g:.9g} exact {x:.9g} error {g - x:.2e} estimate {e:.2e}")
         # bound: model 3 x (truncation |N(1) - N(2)|/3 + 2 standard errors), the truncation
-        # estimate asymptotic (exact to O(I) relative); measured |error| / estimate <= 0.9 (AVX2)
+        # estimate asymptotic (exact to O(I) relative); measured |error| / estimate <= 1.23 (n02 of
+        # "uncoupled"; AVX2, noAVX2)
         assert abs(g - x) <= 3 * e, (name, key, g, x, e)
-        # bound: measured estimate / max|n| <= 2.4e-4 (AVX2) x 4: the test must not be vacuous
-        assert e <= 1e-3 * scale, (name, key, e)
+        # bound: measured estimate / max|n| <= 3.8e-4 ("combined-mixed"; AVX2, noAVX2) x 5.2: not
+        # vacuous, an error of 1 % of a coefficient breaks the comparison above
+        assert e <= 2e-3 * scale, (name, key, e)
     D0x = d0(exact, r.alpha)
     print(f"{name} D0: measured {r.D0:.9g} exact {D0x:.9g} error {r.D0 - D0x:.2e} estimate {r.D0_error:.2e}")
-    # bound: model 3 x D0_error (the same estimate propagated through (41))
+    # bound: model 3 x D0_error (the same estimate propagated through (41)); measured
+    # |error| / D0_error <= 0.80 (AVX2, noAVX2)
     assert abs(r.D0 - D0x) <= 3 * r.D0_error
-    # bound: model N12 = N21 for a Hamiltonian flow: their difference within the two errors
+    # bound: model N12 = N21 for a Hamiltonian flow: their difference within the two errors;
+    # measured <= 0.33 of it (AVX2, noAVX2)
     assert r.asymmetry <= r.error[0, 1] + r.error[1, 0]
-    # bound: model leak x (mixed amplitude <= shift): the window's largest |W| at a mixed
-    # combination of order <= 4 must be far below the relative errors asserted above;
-    # (k2 omega2 / omega1)^4 = 1.3e-6 for k2 = 3
-    assert r.leak < 1e-5
+    # bound: measured 2.8e-6 (AVX2, noAVX2) x 7: the window's largest |W| at a mixed combination
+    # of order <= 4 (a leak of that relative size of a mixed oscillation of the phase rate, whose
+    # amplitude is of the order of the shifts), below the relative errors asserted above
+    assert r.leak < 2e-5
 
 
 def test_window_kills_pure_harmonics():
@@ -189,9 +194,10 @@ def test_window_kills_pure_harmonics():
     T1, T2 = 2 * np.pi / W1, 2 * np.pi / W2
     kw = dict(m1=1, m2=1, n1=8, n2=16, p=4)
     pure = [k * W1 for k in range(1, 8)] + [k * W2 for k in range(1, 16)]
-    # bound: model 16 u x 16 nodes: a sum of 16 unit roots per factor (each rounded to ~2 u),
-    # the product of a comb factor and box factors <= 1
-    assert np.max(FS.window_transform(pure, T1, T2, **kw)) < 16 * 16 * 2.0 ** -53 * 4
+    # bound: model 2 x 2 pi 16 u: each factor a mean of unit roots exp(i f t) whose phases f t
+    # (<= 2 pi 16) are rounded to <= 2 pi 16 u, the other factors <= 1; measured 1.1e-15 (AVX2,
+    # noAVX2)
+    assert np.max(FS.window_transform(pure, T1, T2, **kw)) < 2 * 2 * np.pi * 16 * 2.0 ** -53
     w = FS.window_transform([W1 + W2, W1 - 2 * W2], T1, T2, **kw)
     print(f"window at omega1 + omega2, omega1 - 2 omega2: {w}")
     # bound: closed form: the box factor at omega1 (1 + x) is sin(pi x)/(8 sin(pi (1 + x)/8)) ~

@@ -51,7 +51,7 @@ def test_scalar_path_agrees_with_array_path(module, proto):
     mod = load_python(module)
     fn = getattr(mod, name.split("_", 1)[1])
     rng = np.random.default_rng(23)
-    X = points(module, args, rng, 200)
+    X = points(module, args, rng, 200, kernel=name.split("_", 1)[1])
     worst = 0.0
     for row in X:
         a = _split(row, args)
@@ -78,7 +78,7 @@ def test_blocked_evaluation_equals_one_call(module, monkeypatch):
     rng = np.random.default_rng(29)
     for name, rtype, args, nout in prototypes(module):
         fn = getattr(mod, name.split("_", 1)[1])
-        X = points(module, args, rng, 50)
+        X = points(module, args, rng, 50, kernel=name.split("_", 1)[1])
         cols = _split(X.T, args)
         shaped = [c.reshape(5, 10) if np.ndim(c) == 1 else c.T.reshape(5, 10, -1) for c in cols]
         shaped[0] = shaped[0][0, 0] if np.ndim(cols[0]) == 1 else shaped[0]      # broadcast a scalar

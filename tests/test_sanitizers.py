@@ -120,7 +120,7 @@ def sanitized_runs(tmp_path_factory):
         inputs, meta = [], []
         with open(tmp / f"in_{module}.bin", "wb") as f:
             for idx, (name, rtype, args, nout) in enumerate(protos):
-                pts = _points(module, args, rng, N_POINTS)
+                pts = _points(module, args, rng, N_POINTS, kernel=name.split("_", 1)[1])
                 garb, where = _garbage(pts[0])
                 allp = np.ascontiguousarray(np.vstack([pts, garb]))
                 np.array([idx], dtype=np.int32).tofile(f)

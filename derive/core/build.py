@@ -156,7 +156,7 @@ def generate(progress, workers=MAX_WORKERS):
 
 
 #: rough derive time per paper [s] on the reference machine: the scheduling order of generate()
-EXPECTED_SECONDS = {"de_moraes": 39, "wang_gui_xu": 28, "barkin_elipe": 22}
+EXPECTED_SECONDS = {"de_moraes": 39, "wang_gui_xu": 28, "barkin_elipe": 22, "regular_precessions": 20}
 
 
 def write_tree(files, out_dir, versions, root=ROOT):

@@ -12,7 +12,7 @@ Input: symbols (or expressions) t[e] for the coefficients of q1^a1 p1^b1 q2^a2 p
     multiple of v_k); of columns 0 and 2 the one with the larger norm (a branch, generated as a
     conditional), split into v = a + i b (real and imaginary parts, in closed form).
  3. The symplectic basis as in runtime.normal_form.linear_normal_form: with c_k = a^T J b, the
-    sign s_k = sign(c_k) (the Krein signature) and (u, w) = (a, b)/sqrt(c_k) if c_k > 0, (b, a)/
+    sign s_k = c_k/|c_k| (the Krein signature) and (u, w) = (a, b)/sqrt(c_k) if c_k > 0, (b, a)/
     sqrt(-c_k) otherwise; one symplectic Gram-Schmidt step for mode 2; D = [u1 w1 u2 w2],
     alpha_k = s_k omega_k.
  4. H3(D Z), H4(D Z): the substitution z = D Z done one variable at a time (four stages, each
@@ -117,7 +117,9 @@ def program(t, prefix="nf"):
         av = sp.Matrix([pick(u, v) for u, v in zip(r0, r2)])
         bv = sp.Matrix([pick(u, v) for u, v in zip(i0, i2)])
         cJ = st((av.T * J4 * bv)[0])
-        s = st(sp.sign(cJ), f"{prefix}_sign{k + 1}")
+        # the Krein sign as cJ/|cJ| (exactly +-1; NaN propagates, and cJ = 0, modes that cannot be
+        # separated, gives NaN rather than a sign)
+        s = st(cJ / sp.Abs(cJ), f"{prefix}_sign{k + 1}")
         root = st(sp.sqrt(sp.Abs(cJ)))
         hi, lo = (1 + s) / 2, (1 - s) / 2
         u = [st((hi * av[i] + lo * bv[i]) / root) for i in range(4)]

@@ -26,6 +26,7 @@ from __future__ import annotations
 import functools
 
 import sympy as sp
+from sympy.polys.domains import QQ_I
 
 from . import lie_series as LS
 
@@ -59,33 +60,170 @@ def complexify(P):
     return LS.complexify(P, i_unit=sp.I, r=1 / sp.sqrt(2), simplify=_expand)
 
 
+class _Divisor:
+    """k1 alpha1 + k2 alpha2 with integer k: what lie_series.divisor builds from the lambdas
+    (alpha1, alpha2) (the i of lambda = i alpha is applied separately)."""
+    __slots__ = ("k",)
+
+    def __init__(self, k):
+        self.k = tuple(k)
+
+    def __mul__(self, n):
+        return _Divisor((self.k[0] * n, self.k[1] * n))
+
+    __rmul__ = __mul__
+
+    def __add__(self, other):
+        if isinstance(other, int) and other == 0:
+            return self
+        return _Divisor((self.k[0] + other.k[0], self.k[1] + other.k[1]))
+
+    __radd__ = __add__
+
+    def __eq__(self, other):
+        return isinstance(other, int) and other == 0 and self.k == (0, 0)
+
+    __hash__ = None
+
+
+class _Coeff:
+    """A coefficient of the Lie-Hori computation for generic H3, H4: a sum of terms
+    w * (product of coefficient symbols) * rho^r / (product of divisors k . alpha), w a Gaussian
+    rational, stored as {(symbol indices, r, divisor vectors): w}.  rho stands for r^3 of the
+    complexification (r = 1/sqrt 2; only rho^2 = 1/8 survives in the resonant coefficients), so
+    every weight is exact and rational: products and sums are dictionary operations, with no
+    symbolic expansion (the Expr version of this computation took ~5 s, this one < 0.5 s)."""
+    __slots__ = ("t",)
+
+    def __init__(self, t=None):
+        self.t = t or {}
+
+    @staticmethod
+    def _scalar(x):
+        return QQ_I.convert(x) if not isinstance(x, type(QQ_I.one)) else x
+
+    def __add__(self, other):
+        if isinstance(other, int) and other == 0:
+            return self
+        out = dict(self.t)
+        for k, w in other.t.items():
+            v = out.get(k)
+            v = w if v is None else v + w
+            if v.x == 0 and v.y == 0:
+                out.pop(k, None)
+            else:
+                out[k] = v
+        return _Coeff(out)
+
+    __radd__ = __add__
+
+    def __neg__(self):
+        return _Coeff({k: -w for k, w in self.t.items()})
+
+    def __sub__(self, other):
+        return self + (-other)
+
+    def __mul__(self, other):
+        if isinstance(other, _Coeff):
+            out = {}
+            for (m1, r1, d1), w1 in self.t.items():
+                for (m2, r2, d2), w2 in other.t.items():
+                    k = (tuple(sorted(m1 + m2)), r1 + r2, tuple(sorted(d1 + d2)))
+                    v = out.get(k)
+                    out[k] = w1 * w2 if v is None else v + w1 * w2
+            return _Coeff({k: w for k, w in out.items() if not (w.x == 0 and w.y == 0)})
+        c = self._scalar(other)
+        if c.x == 0 and c.y == 0:
+            return _Coeff()
+        return _Coeff({k: w * c for k, w in self.t.items()})
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, d):
+        k = d.k
+        sign = 1
+        if k[0] < 0 or (k[0] == 0 and k[1] < 0):
+            k, sign = (-k[0], -k[1]), -1
+        return _Coeff({(m, r, tuple(sorted(dv + (k,)))): w * sign for (m, r, dv), w in self.t.items()})
+
+    def __eq__(self, other):
+        return isinstance(other, int) and other == 0 and not self.t
+
+    __hash__ = None
+
+    def to_expr(self, symbols):
+        """(real part, imaginary part) as SymPy expressions, rho^2 = 1/8."""
+        re, im = [], []
+        for (m, r, dv), w in self.t.items():
+            if r % 2:
+                raise AssertionError("an odd power of rho in a resonant coefficient")
+            base = sp.Mul(*[symbols[i] for i in m]) * sp.Rational(1, 8) ** (r // 2) / \
+                sp.Mul(*[k1 * alpha1 + k2 * alpha2 for k1, k2 in dv])
+            if w.x:
+                re.append(sp.Rational(int(w.x.numerator), int(w.x.denominator)) * base)
+            if w.y:
+                im.append(sp.Rational(int(w.y.numerator), int(w.y.denominator)) * base)
+        return sp.Add(*re), sp.Add(*im)
+
+
+def _generic(symbols, offset, scale):
+    """{e: coefficient} of a generic homogeneous part with the symbols numbered from ``offset``,
+    each term carrying ``scale`` = (rho power, rational factor)."""
+    r, f = scale
+    return [_Coeff({((offset + j,), r, ()): QQ_I.convert(f)}) for j in range(len(symbols))]
+
+
 @functools.lru_cache(maxsize=None)
 def quartic_normal_form():
-    """{'G3', 'H2c', 'H3c', 'H4c', 'resonant', 'beta11', 'beta12', 'beta22', 'D0'} for generic
-    h3, h4 (closed form in alpha1, alpha2 and the 55 coefficients)."""
+    """{'H2c', 'resonant', 'beta11', 'beta12', 'beta22', 'D0'} for generic h3, h4 (closed form in
+    alpha1, alpha2 and the 55 coefficients).
+
+    The complexification (18) with r = 1/sqrt 2 gives every degree-d term the factor r^d: with
+    the complexification taken at r = 1, the cubic coefficients carry rho (= r^3) and the quartic
+    ones r^4 = 1/4 (``_Coeff``).  G3 solves {H2, G3} = -H3 with the divisors i (k . alpha): solved
+    with the real lambdas (alpha1, alpha2) and divided by i afterwards.  The resonant coefficients
+    of H4 + 1/2 {H3, G3} must be real (their imaginary parts vanish: checked at 40 digits)."""
     H2c = complexify(real_H2())
-    H3c = complexify(dict(zip(CUBIC, H3_SYMBOLS)))
-    H4c = complexify(dict(zip(QUARTIC, H4_SYMBOLS)))
-    # the divisors are i (k . alpha): solved with the real lambdas (alpha1, alpha2) and divided by
-    # i afterwards, so that i stands as a factor, never inside a sum in a denominator (the
-    # coefficients are then real rational functions of alpha times powers of i)
-    G3r, R3 = LS.solve_homological(H3c, [alpha1, alpha2], is_zero=_exactly_zero)
+    syms = H3_SYMBOLS + H4_SYMBOLS
+    I_ = QQ_I.convert(sp.I)
+    h3 = dict(zip(CUBIC, _generic(H3_SYMBOLS, 0, (1, 1))))
+    h4 = dict(zip(QUARTIC, _generic(H4_SYMBOLS, len(H3_SYMBOLS), (0, sp.Rational(1, 4)))))
+    H3c = LS.complexify(h3, i_unit=I_, r=QQ_I.one)
+    H4c = LS.complexify(h4, i_unit=I_, r=QQ_I.one)
+    div = [_Divisor((1, 0)), _Divisor((0, 1))]
+    G3r, R3 = LS.solve_homological(H3c, div, is_zero=lambda d: d == 0)
     if R3:
         raise AssertionError("generic cubic terms have no resonant monomial")
-    G3 = {e: _expand(-sp.I * g) for e, g in G3r.items()}
-    br = LS.poisson_bracket(H3c, G3, simplify=_expand)
+    G3 = {e: g * (-I_) for e, g in G3r.items()}
+    br = LS.poisson_bracket(H3c, G3)
+    half = QQ_I.convert(sp.Rational(1, 2))
     resonant = {}
     for e in RESONANT:
-        v = _expand(H4c.get(e, 0) + br.get(e, 0) / 2)
-        conj = v.subs(sp.I, -sp.I)                      # every symbol is real
-        if _expand(v - conj) != 0:
-            raise AssertionError(f"resonant coefficient {e} is not real")
-        resonant[e] = _expand((v + conj) / 2)
+        v = H4c.get(e, 0) + br.get(e, 0) * half
+        re, im = v.to_expr(syms)
+        _assert_zero(im, f"imaginary part of the resonant coefficient {e}")
+        resonant[e] = re
     n20, n11, n02 = (-resonant[e] for e in RESONANT)   # (x y)^2 = -I^2, x1 y1 x2 y2 = -I1 I2
     b11, b12, b22 = n20, n11 / 2, n02
     D0 = -(b11 * alpha2 ** 2 - 2 * b12 * alpha1 * alpha2 + b22 * alpha1 ** 2)
-    return {"G3": G3, "H2c": H2c, "H3c": H3c, "H4c": H4c, "resonant": resonant,
-            "beta11": b11, "beta12": b12, "beta22": b22, "D0": D0}
+    return {"H2c": H2c, "resonant": resonant, "beta11": b11, "beta12": b12, "beta22": b22, "D0": D0}
+
+
+def _assert_zero(expr, what, n=3):
+    """expr == 0 at n seeded points, 40 digits (the partial fractions need not cancel term by
+    term; as a function the imaginary part is zero)."""
+    import random
+    import mpmath
+    if expr == 0:
+        return
+    rng = random.Random(7)
+    fs = sorted(expr.free_symbols, key=str)
+    f = sp.lambdify(fs, expr, modules="mpmath")
+    with mpmath.workdps(40):
+        for _ in range(n):
+            v = f(*[mpmath.mpf(rng.uniform(0.3, 1.7)) * (1 if s in (alpha1, alpha2) else rng.choice((-1, 1))) for s in fs])
+            if abs(v) > mpmath.mpf(10) ** -30:
+                raise AssertionError(f"{what} is not zero: {v}")
 
 
 def g3_divisors():

@@ -78,7 +78,8 @@ def equilibrium(family, chart="r"):
     """The family's equilibrium in ``chart`` ("r" or "t"), with the stationarity of the reduced
     Hamiltonian checked there (every first derivative zero)."""
     cp, sp_, ct, st = _ANGLES[(family, chart)]
-    trig = {sp.cos(psi): cp, sp.sin(psi): sp_, sp.cos(theta): ct, sp.sin(theta): st}
+    trig = {sp.cos(psi): sp.sympify(cp), sp.sin(psi): sp.sympify(sp_), sp.cos(theta): sp.sympify(ct),
+            sp.sin(theta): sp.sympify(st)}
     b = beta_of(family)
     H = _sincos(model.reduced_hamiltonian(chart)).xreplace({beta: b})
     dHdp = [_at(sp.diff(H, v), trig) for v in (p_psi, p_theta)]

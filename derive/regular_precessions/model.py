@@ -60,55 +60,79 @@ def symmetry_axis(ref, ps=psi, th=theta):
 
 
 def _kinematics(ref):
-    """W(q) with w_rel = W q' (body components), from [w]x = -R' R^T."""
+    """W(q) with w_rel = W q' (body components): the composition of the elementary rotations,
+    w_rel = phi' e3 + R3(phi) theta' e1 + R3(phi) R1(theta) psi' e3 (each rate about its own axis,
+    carried to the body frame by the rotations that follow it).  Checked against
+    [w]x = -R' R^T at seeded points (``_check_kinematics``)."""
+    e1, e3 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 0, 1])
+    col_psi = R3(phi) * R1(theta) * e3
+    col_theta = R3(phi) * e1
+    col_phi = e3
+    return sp.Matrix.hstack(col_psi, col_theta, col_phi)
+
+
+def _check_kinematics(ref, W):
+    """[w]x = -R' R^T with w = W q' at seeded points (30 digits)."""
     t = sp.Symbol("t", real=True)
     fs = [sp.Function(n)(t) for n in ("psi_t", "theta_t", "phi_t")]
     R = attitude_matrix(ref, fs)
     Wx = -R.diff(t) * R.T
     w = sp.Matrix([Wx[2, 1], Wx[0, 2], Wx[1, 0]])
-    rates = [f.diff(t) for f in fs]
-    W = sp.Matrix(3, 3, lambda i, j: sp.simplify(w[i].diff(rates[j])))
-    back = {f: s for f, s in zip(fs, (psi, theta, phi))}
-    return W.xreplace(back)
+    rates = sp.symbols("dpsi dtheta dphi", real=True)
+    w = w.xreplace({f.diff(t): r for f, r in zip(fs, rates)}).xreplace(dict(zip(fs, (psi, theta, phi))))
+    diff = w - W * sp.Matrix(rates)
+    if not all(_numerically_equal(d, sp.S.Zero, (psi, theta, phi) + rates) for d in diff):
+        raise AssertionError(f"chart {ref}: the angular velocity of the Euler angles is wrong")
 
 
 def _numerically_equal(a, b, symbols, n=3, seed=1):
     """a == b at n seeded points (30 digits): the check of an identity too large for simplify."""
     import random
+    import mpmath
     rng = random.Random(seed)
-    for _ in range(n):
-        pt = {s: sp.Rational(rng.randint(1, 999), 1000) * (2 if s != alpha else 1) for s in symbols}
-        va, vb = sp.N(a.xreplace(pt), 30), sp.N(b.xreplace(pt), 30)
-        if abs(va - vb) > 1e-25 * max(1, abs(va)):
-            return False
+    symbols = list(symbols)
+    fa, fb = (sp.lambdify(symbols, sp.sympify(x), modules="mpmath") for x in (a, b))
+    with mpmath.workdps(30):
+        for _ in range(n):
+            pt = [mpmath.mpf(rng.randint(1, 999)) / 1000 * (2 if s != alpha else 1) for s in symbols]
+            va, vb = fa(*pt), fb(*pt)
+            if abs(va - vb) > mpmath.mpf(10) ** -25 * max(1, abs(va)):
+                return False
     return True
 
 
-@functools.lru_cache(maxsize=None)
-def hamiltonian(ref):
-    """H(psi, theta, phi, p_psi, p_theta, p_phi) = T - K.e_n + V in chart ``ref`` (nondimensional)."""
-    W = _kinematics(ref)
-    R = attitude_matrix(ref)
-    c = R * E_N
-    gamma = R * E_R
-    I = INERTIA
-    Winv = W.inv().applyfunc(lambda x: sp.trigsimp(sp.cancel(x)))
+def _legendre(W, R, simplify=True):
+    """H = (p - a)^T M^-1 (p - a)/2 - T0 + V for the kinematics W and attitude R (module docstring);
+    ``simplify=False`` for a form that is only evaluated numerically."""
+    c, gamma, I = R * E_N, R * E_R, INERTIA
+    Winv = W.inv().applyfunc(lambda x: sp.trigsimp(sp.cancel(x))) if simplify else W.inv()
     M_inv = Winv * I.inv() * Winv.T
     a = W.T * I * c
     p = sp.Matrix([p_psi, p_theta, p_phi])
     T0 = (c.T * I * c)[0] / 2
     V = sp.Rational(3, 2) * (gamma.T * I * gamma)[0]
-    H_full = ((p - a).T * M_inv * (p - a))[0] / 2 - T0 + V
+    H = ((p - a).T * M_inv * (p - a))[0] / 2 - T0 + V
+    w = W * M_inv * (p - a) + c                      # the absolute angular velocity
+    return H, w, V, c
+
+
+@functools.lru_cache(maxsize=None)
+def hamiltonian(ref):
+    """H(psi, theta, p_psi, p_theta, p_phi) = T - K.e_n + V in chart ``ref`` (nondimensional; phi,
+    cyclic, does not appear)."""
+    W = _kinematics(ref)
+    _check_kinematics(ref, W)
     syms = (psi, theta, phi, p_psi, p_theta, p_phi, alpha)
-    # phi is cyclic (A = B): H at any phi equals H at phi = 0 (checked), which is then simplified
-    if not _numerically_equal(H_full, H_full.xreplace({phi: 0}), syms):
+    H_full, w, V, c = _legendre(W, attitude_matrix(ref), simplify=False)
+    # phi is cyclic (A = B): H at any phi equals H at phi = 0 (checked), built and simplified there
+    W0, R0 = W.xreplace({phi: 0}), attitude_matrix(ref).xreplace({phi: 0})
+    H0, _, _, _ = _legendre(W0, R0)
+    if not _numerically_equal(H_full, H0, syms):
         raise AssertionError(f"chart {ref}: phi is not cyclic for A = B")
-    H = sp.trigsimp(sp.expand(H_full.xreplace({phi: 0})))
-    # checks: the issue's form T - K.e_n + V (w = W q' + c, q' = M^-1 (p - a)); phi cyclic; p_phi is
-    # the angular momentum about the symmetry axis
-    w = W * M_inv * (p - a) + c
-    K = I * w
-    alt = (w.T * I * w)[0] / 2 - (K.T * c)[0] + V
+    H = sp.trigsimp(sp.expand(H0))
+    # checks: the issue's form T - K.e_n + V; p_phi is the angular momentum about the symmetry axis
+    K = INERTIA * w
+    alt = (w.T * INERTIA * w)[0] / 2 - (K.T * c)[0] + V
     if not _numerically_equal(alt, H, syms):
         raise AssertionError(f"chart {ref}: the Legendre transform is not T - K.e_n + V")
     if not _numerically_equal(K[2], p_phi, syms):

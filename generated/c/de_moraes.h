@@ -252,7 +252,7 @@ void dm_derivatives4_n(long n, const double *L1_v, const double *L2_v, const dou
  * dm_normal_form4: Fourth-order Birkhoff normal form of H = alpha1 (q1^2+p1^2)/2 + alpha2 (q2^2+p2^2)/2 + H3 + H4
  * in real symplectic normal coordinates: H = sum alpha/2 R + sum beta/4 R R + O5 (41), and
  * D0 = -(beta11 alpha2^2 - 2 beta12 alpha1 alpha2 + beta22 alpha1^2).  Closed form of the Lie-Hori
- * steps (24)-(30) for generic H3, H4 (derive/de_moraes/normal_form.py).  Valid without resonance of
+ * steps (24)-(30) for generic H3, H4 (derive/core/quartic_normal_form.py).  Valid without resonance of
  * order <= 4 (alpha1, alpha2 != 0, alpha1 != +-2 alpha2, +-3 alpha2, +-alpha2, alpha2 != +-3 alpha1 ...).
  *
  *   alpha1: signed frequency of mode 1 [1/s]
@@ -265,7 +265,7 @@ void dm_derivatives4_n(long n, const double *L1_v, const double *L2_v, const dou
  *   out[1] = beta12: beta12 of (41)
  *   out[2] = beta22: beta22 of (41)
  *   out[3] = D0: D0 of (41), condition 3
- * Implements: dm:eq38, dm:eq40, dm:eq41.  Operation count (after CSE): 743.
+ * Implements: dm:eq38, dm:eq40, dm:eq41.  Operation count (after CSE): 542.
  */
 void dm_normal_form4(double alpha1, double alpha2, const double h3[20], const double h4[35], double out[4]);
 /* dm_normal_form4_n: dm_normal_form4 at n points, h3_v n x 20, h4_v n x 35; out[i * 4 + j]. */

@@ -170,7 +170,9 @@ def run_verdict(args, progress):
             raise UsageError("--satellite" if j < n_file_points else "--point", f"points[{j}]: {exc}") from None
     n_eq = sum(len(f) for _, f in searches)
     theorem = ("the stated model (frozen orbit) has no equilibrium with L2 > 0 for any inertia, orbit and l1 "
-               "(registry entry dm:sec7-equilibria); none found is the expected result")
+               "(registry entry dm:sec7-equilibria); none found is the expected result. Posed in the orbital frame "
+               "the problem has equilibria, the regular precessions of a symmetric satellite: python -m runtime "
+               "regular-precessions verdict --family cylindrical --alpha C/A --beta r0/omega0")
     if args.json:
         print_json({
             "source": source, "satellite": {"name": sat.name, "A": sat.A, "B": sat.B, "C": sat.C, "a": sat.a,

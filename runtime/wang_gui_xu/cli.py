@@ -107,8 +107,8 @@ def run_map(args, progress):
     lo, hi = args.sigma_range
     if not lo < hi:
         raise UsageError("--sigma-range", f"needs LO < HI, got {plain(lo)} {plain(hi)}")
+    check_grid_fits("--n", args.n, args.n * args.n, MAP_BYTES_PER_POINT, CSV_BYTES_PER_POINT, args.out)
     out = output_dir("--out", args.out)
-    check_grid_fits("--n", args.n, args.n * args.n, MAP_BYTES_PER_POINT, CSV_BYTES_PER_POINT, out)
     progress(f"map {args.n} x {args.n}: J2 = {args.J2:g}, Ixx/m = {args.ixx_over_m:g} m^2, "
              f"Omega = {args.omega:g} 1/s, backend {args.backend}")
     smap = stability_map(args.J2, args.ixx_over_m, n=args.n, backend=args.backend, mu=args.mu,
