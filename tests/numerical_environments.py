@@ -50,7 +50,8 @@ SENSITIVE = (
     "tests/barkin_elipe/test_runtime.py", "tests/barkin_elipe/test_figures.py", "tests/barkin_elipe/test_restricted.py",
     "tests/barkin_elipe/test_series.py", "tests/barkin_elipe/test_harmonics.py", "tests/barkin_elipe/test_kernels.py",
     "tests/de_moraes/test_runtime.py", "tests/de_moraes/test_kernels.py", "tests/de_moraes/test_series.py",
-    "tests/de_moraes/test_geometry.py",
+    "tests/de_moraes/test_geometry.py", "tests/regular_precessions/test_families.py",
+    "tests/regular_precessions/test_dynamics.py",
 )
 
 #: Where the values quoted as measured in tests/ come from (tests/README.md):

@@ -9,7 +9,7 @@ import math
 import sympy as sp
 
 from ..core import lie_series as LS
-from ..core.registry import ERRATUM, Entry, check
+from ..core.registry import ERRATUM, Entry, check, checks_enabled
 from ..printed import de_moraes as PR
 from ..core import quartic_normal_form as NF
 from . import comparisons_a11, geometry, hamiltonian as HM, potential
@@ -417,6 +417,9 @@ def entries(progress):
     progress(f"de_moraes: checking {len(out)} registry entries")
     for en in out:
         check(en)
+    if not checks_enabled():
+        # a build whose sides are not checked (the provenance guard's perturbed build) needs no report
+        return out, {}
     notes = {
         "(A.11) reconstructed": comparisons_a11.reconstruction_markdown(),
         "Textual slips (no formula affected)": (

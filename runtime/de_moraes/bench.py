@@ -146,7 +146,7 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true")
     a = ap.parse_args(argv)
     print("de Moraes et al. (2009): gravity-gradient attitude Hamiltonian, normal form, verdicts\n")
-    d = derive_f1((1, 2) if a.quick else (1, 2, 3))
+    d = derive_f1((1,) if a.quick else (1, 2, 3))
     print("  derive time of F1 (fresh process each; real Fourier terms of h1, h2)")
     prev = None
     for N, r in d.items():

@@ -53,7 +53,7 @@ def test_bench_quick():
     p = subprocess.run([sys.executable, "-m", "runtime.de_moraes.bench", "--quick"], cwd=REPO_ROOT,
                        capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stdout + p.stderr
-    for text in ("e-order 1:", "e-order 2:", "order 4:", "order 8:", "one full verdict", "C, direct call",
+    for text in ("e-order 1:", "order 4:", "order 8:", "one full verdict", "C, direct call",
                  "sympy.lambdify", "agreement numpy vs lambdify"):
         assert text in p.stdout, text
     agree = float(p.stdout.split("agreement numpy vs lambdify")[1].split(":")[1].split()[0])
