@@ -17,3 +17,15 @@ def assert_proved(e):
         assert e.proof["witness"] and e.witness is not None
         assert e.proof["corrected_equals_derived"] in (True, None)
         assert (e.proof["corrected_equals_derived"] is True) == (e.corrected is not None)
+
+
+def assert_provenance(key, entries):
+    """The registry's provenance guard (derive/core/provenance.py) on a paper's entries: with the
+    transcription derive/printed/<key>.py perturbed, no derived side moves (unless declared a
+    consistency check of the print), every informative printed side moves, and every correction
+    moves (unless it says how it is built instead)."""
+    import importlib
+    from derive.core import provenance
+    from derive.core.build import Progress
+    comparisons = importlib.import_module(f"derive.{key}.comparisons")
+    assert provenance.audit(key, lambda: comparisons.entries(Progress(quiet=True))[0], entries=entries) == []

@@ -22,7 +22,7 @@ import sympy as sp
 from ..core import normal_form_program as NP
 from ..core.codegen import Arg, Kernel
 from . import families, linear, taylor
-from .symbols import alpha, beta, c0, s0, theta0
+from .symbols import c0, s0, theta0
 
 #: the chart used for each family's kernels: regular on the whole family
 CHART = {"cylindrical": "r", "conical": "r", "hyperboloidal": "t"}

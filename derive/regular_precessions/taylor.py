@@ -60,14 +60,5 @@ def coefficients(family, chart="r", order=4):
 
 def hessian(family, chart="r"):
     """P = the Hessian of H at the equilibrium in (q1, p1, q2, p2) (de Moraes Eq. 9 convention)."""
-    t = coefficients(family, chart, 2)
-    P = sp.zeros(4, 4)
-    for e, c in t.items():
-        idx = [i for i in range(4) for _ in range(e[i])]
-        i, j = idx
-        if i == j:
-            P[i, i] += 2 * c
-        else:
-            P[i, j] += c
-            P[j, i] += c
-    return P
+    from ..core.normal_form_program import hessian_matrix
+    return hessian_matrix(coefficients(family, chart, 2))

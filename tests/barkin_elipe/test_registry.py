@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 
 from derive.core.registry import ERRATUM, MATCH, check, symbolically_equal
-from tests.registry_support import assert_proved
+from tests.registry_support import assert_proved, assert_provenance
 
 
 BE_IDS = ['be:eq2', 'be:T',
@@ -155,12 +155,5 @@ def test_psi3_difference_is_exactly_the_three_documented_terms(be_entries):
 
 
 def test_provenance_of_every_entry(be_build):
-    """The registry's provenance guard (derive/core/provenance.py): with the transcription
-    derive/printed/barkin_elipe.py perturbed, no derived side moves (unless declared a consistency
-    check of the print), every informative printed side moves, and every correction moves
-    (unless it says how it is built instead)."""
-    from derive.core import provenance
-    from derive.core.build import Progress
-    from derive.barkin_elipe import comparisons
-    assert provenance.audit("barkin_elipe", lambda: comparisons.entries(Progress(quiet=True))[0],
-                            entries=be_build.entries) == []
+    """tests/registry_support.py:assert_provenance on the build's entries."""
+    assert_provenance("barkin_elipe", be_build.entries)

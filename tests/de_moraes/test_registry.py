@@ -5,7 +5,7 @@ import pytest
 import sympy as sp
 
 from derive.core.registry import ERRATUM, MATCH
-from tests.registry_support import assert_proved
+from tests.registry_support import assert_proved, assert_provenance
 
 
 EXPECTED = {
@@ -122,12 +122,5 @@ def test_l1_cyclic_exactly_for_A_equal_B():
 
 
 def test_provenance_of_every_entry(dm_build):
-    """The registry's provenance guard (derive/core/provenance.py): with the transcription
-    derive/printed/de_moraes.py perturbed, no derived side moves (unless declared a consistency
-    check of the print), every informative printed side moves, and every correction moves
-    (unless it says how it is built instead)."""
-    from derive.core import provenance
-    from derive.core.build import Progress
-    from derive.de_moraes import comparisons
-    assert provenance.audit("de_moraes", lambda: comparisons.entries(Progress(quiet=True))[0],
-                            entries=dm_build.entries) == []
+    """tests/registry_support.py:assert_provenance on the build's entries."""
+    assert_provenance("de_moraes", dm_build.entries)

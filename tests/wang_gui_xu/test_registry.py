@@ -3,7 +3,7 @@ import pytest
 import sympy as sp
 
 from derive.core.registry import ERRATUM, MATCH, check, find_witness, symbolically_equal
-from tests.registry_support import assert_proved
+from tests.registry_support import assert_proved, assert_provenance
 
 
 WGX_IDS = ["wgx:eq8", "wgx:eq13", "wgx:casimirs", "wgx:eq16", "wgx:eq17", "wgx:eq18", "wgx:eq19",
@@ -64,12 +64,5 @@ def test_eq45_printed_condition_is_void_and_corrected_matches(wgx_entries):
 
 
 def test_provenance_of_every_entry(wgx_build):
-    """The registry's provenance guard (derive/core/provenance.py): with the transcription
-    derive/printed/wang_gui_xu.py perturbed, no derived side moves (unless declared a consistency
-    check of the print), every informative printed side moves, and every correction moves
-    (unless it says how it is built instead)."""
-    from derive.core import provenance
-    from derive.core.build import Progress
-    from derive.wang_gui_xu import comparisons
-    assert provenance.audit("wang_gui_xu", lambda: comparisons.entries(Progress(quiet=True))[0],
-                            entries=wgx_build.entries) == []
+    """tests/registry_support.py:assert_provenance on the build's entries."""
+    assert_provenance("wang_gui_xu", wgx_build.entries)
