@@ -7,8 +7,10 @@ resonance curves omega1 = 3 omega2 and omega1 = omega2 + ... drawn from their cl
 (k^2 b^2 = (1 + k^2)^2 c for k = 1, 2, 3: derive/regular_precessions/linear.py, contoured
 on a fine grid), and the D0 = 0 curves (contoured from the kernel's D0 inside the gyroscopic
 region).  CSV: one row per grid point, columns alpha, beta, region, omega1, omega2, D0, stable.
+Then the long integrations of check 7(d) (runtime/regular_precessions/long_runs.py:
+rp_long_runs.png + .csv, about 85 s for 10^4 orbits).
 
-    python -m runtime.regular_precessions.figures --out build/figures [--n 301]
+    python -m runtime.regular_precessions.figures --out build/figures [--n 301] [--n-fine 401] [--orbits 10000]
 """
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import figure_style
+from .long_runs import long_runs
 from .maps import grid, precession_map
 from .verdict import FAMILIES, REGIONS
 
@@ -69,11 +72,11 @@ def draw(path, pmap, title, n_fine=401):
         for k, style in ((1, ":"), (2, "-."), (3, "--")):
             R = resonance_function(pmap.family, k, A, B)
             R = np.where(np.isfinite(R), R, np.nan)
-            if np.nanmin(R) < 0 < np.nanmax(R):
+            if np.isfinite(R).any() and np.nanmin(R) < 0 < np.nanmax(R):
                 ax.contour(A, B, R, levels=[0.0], colors="k", linestyles=style, linewidths=0.8)
-        fine = precession_map(pmap.family, (fa[0], fa[-1]), (fb[0], fb[-1]), n_fine, backend="python")
+        fine = precession_map(pmap.family, (fa[0], fa[-1]), (fb[0], fb[-1]), n_fine, backend="c")
         D = np.where(fine.region == 3, fine.data["D0"], np.nan)
-        if np.nanmin(D) < 0 < np.nanmax(D):
+        if np.isfinite(D).any() and np.nanmin(D) < 0 < np.nanmax(D):
             ax.contour(fine.alpha, fine.beta, D, levels=[0.0], colors="m", linewidths=1.0)
         if pmap.family != "cylindrical":
             E = np.where(fine.region == 0, -1.0, 1.0)
@@ -97,6 +100,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m runtime.regular_precessions.figures", description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="build/figures")
     ap.add_argument("--n", type=int, default=301, help="grid points per axis")
+    ap.add_argument("--n-fine", type=int, default=401, help="grid points per axis of the curves (resonances, D0 = 0)")
+    ap.add_argument("--orbits", type=float, default=10_000,
+                    help="length of the long integrations of check 7(d) (rp_long_runs.png; 0: skip them)")
     a = ap.parse_args(argv)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -106,9 +112,11 @@ def main(argv=None):
         stem = f"rp_{fam}"
         write_csv(out / f"{stem}.csv", pmap)
         frac = {r: pmap.fraction(r) for r in REGIONS}
-        draw(out / f"{stem}.png", pmap, f"{fam} precession: energy {100 * frac['energy']:.1f} %, gyroscopic "
+        draw(out / f"{stem}.png", pmap, n_fine=a.n_fine, title=f"{fam} precession: energy {100 * frac['energy']:.1f} %, gyroscopic "
                                         f"{100 * frac['gyroscopic']:.1f} %, unstable {100 * frac['unstable']:.1f} % of the grid")
         print(f"{stem}: " + ", ".join(f"{r} {100 * v:.1f} %" for r, v in frac.items()) + f" -> {out / stem}.png", flush=True)
+    if a.orbits > 0:
+        long_runs(out, a.orbits, log=lambda line: print(line, flush=True))
     return 0
 
 
