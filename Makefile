@@ -1,5 +1,5 @@
 # Rigid-satellite stability: derivation pipeline -> generated kernels.
-#   make derive   regenerate generated/ from derive/ + templates/ (no-op when up to date)
+#   make derive   regenerate generated/ from derive/ + common/ + templates/ (no-op when up to date)
 #   make test     verify generated code against the derivation and the printed papers
 #   make figures  stability maps (build/figures/)
 #   make bench    side-by-side timings
@@ -33,9 +33,9 @@ derive-force: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest -q -n 2 --dist loadgroup --durations=10 tests
 
-# The papers, in the order of derive/core/papers.py (the one list of papers); expanded in the
+# The papers, in the order of common/papers.py (the one list of papers); expanded in the
 # recipes, after the venv exists.
-PAPER_KEYS = $$($(PY) -c "from derive.core.papers import PAPERS; print(' '.join(p.key for p in PAPERS))")
+PAPER_KEYS = $$($(PY) -c "from common.papers import PAPERS; print(' '.join(p.key for p in PAPERS))")
 
 # `make figures` / `make bench` run runtime/<key>/figures.py / bench.py of every paper that has one.
 figures: $(STAMP)

@@ -2,7 +2,7 @@
 
 Each paper with a ``runtime/<key>/cli.py`` gets the subcommand ``<key>`` with "-" for "_"
 (``wang-gui-xu``, ``barkin-elipe``, ``de-moraes``), found from the one list of papers
-(``derive.core.papers.PAPERS``).  A paper's cli module defines
+(``common.papers.PAPERS``).  A paper's cli module defines
 
     HELP: str                           one line for ``python -m runtime --help``
     add_commands(subparsers) -> None    its actions (``map``, ``point``, ``solutions``, ...),
@@ -245,7 +245,7 @@ def add_action(subparsers, name, *, help, description, example, run):
 
 def build_parser():
     """The ``python -m runtime`` parser, one subcommand per paper that has a cli module."""
-    from derive.core.papers import PAPERS
+    from common.papers import PAPERS
     parser = argparse.ArgumentParser(
         prog=PROG, formatter_class=_Formatter,
         description="Stability of rigid satellites: the papers' results for your own case "

@@ -37,7 +37,7 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 
 #: Compile flags.  -ffp-contract=off forbids fused multiply-add contraction (clang's default
 #: is "on", and aarch64 has FMA), so that the C and numpy kernels round identically.
-CFLAGS = ("-O3", "-std=c99", "-fPIC", "-shared", "-ffp-contract=off", "-fopenmp-simd", "-DWGX_SIMD")
+CFLAGS = ("-O3", "-std=c99", "-fPIC", "-shared", "-ffp-contract=off", "-fopenmp-simd", "-DSATSTAB_SIMD")
 LDLIBS = ("-lm",)
 #: Warnings of the object build; the compiler's output is kept in ``<object>.log`` (empty for
 #: the committed kernels: tests/test_generated_fresh.py), so the one optimised compilation is

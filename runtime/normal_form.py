@@ -2,7 +2,7 @@
 Hamiltonians given by their Taylor expansion at an equilibrium (numeric, paper-neutral).
 
 The method is that of de Moraes et al. (2009), Sections 3-6, with the polynomial algebra of
-``derive.core.lie_series`` (pure Python, no SymPy; numpy only for the 4x4 linear algebra).
+``common.lie_series`` (pure Python, no SymPy; numpy only for the 4x4 linear algebra).
 
 Input and conventions
 ---------------------
@@ -93,7 +93,7 @@ from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
-from derive.core import lie_series as ls
+from common import lie_series as ls
 from .validation import InputError
 
 __all__ = ["J", "KovalevSavchenko", "LinearNormalForm", "BirkhoffNormalForm",

@@ -10,7 +10,7 @@ L4 = (1/2 - mu, sqrt 3/2), p = (-sqrt 3/2, 1/2 - mu).  In the displacements (X, 
 and (-1/2, sqrt 3/2), so the Legendre generating function gives the exact expansion
     1/|r0 + d| = sum_n |d|^n P_n(-(r0 . d)/|d|) = sum_n sum_j [u^j]P_n (-(r0 . d))^j |d|^(n - j)
 (only j = n mod 2 occurs, so |d|^(n - j) is a polynomial).  Polynomial arithmetic:
-derive.core.lie_series (SymPy-free).
+common.lie_series (SymPy-free).
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from functools import lru_cache
 
 from numpy.polynomial import legendre as npleg
 
-from derive.core import lie_series as LS
+from common import lie_series as LS
 from .validation import InputError
 
 SQ3 = math.sqrt(3.0)

@@ -175,11 +175,11 @@ def plain_float_op_seconds(n_ops: int = 2000, repeat: int = 20) -> float:
 def scalar_call_table(module: str, repeat: int = 5, seed: int = 0):
     """Per kernel of generated/python/<module>.py: (name, seconds per scalar call, operation
     count, seconds of that many plain float operations, ratio, seconds of an empty call).  The
-    point is in the documented domain (runtime.kernel_domains); dd operations count 20 float
+    point is in the documented domain (tools.kernel_domains); dd operations count 20 float
     operations each.  Calls are timed as a user writes them (``_call_seconds``)."""
     import re as _re
 
-    from .kernel_domains import kernel_arguments, points
+    from tools.kernel_domains import kernel_arguments, points
     from .loader import load_python
     mod = load_python(module)
     per_op = plain_float_op_seconds()

@@ -38,7 +38,7 @@ BUILD_FIXTURES = {"wgx_build": "wang_gui_xu", "wgx_entries": "wang_gui_xu", "be_
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
     """Groups for --dist loadgroup (module docstring); paper groups first, longest first."""
-    from derive.core.papers import PAPERS
+    from common.papers import PAPERS
     keys = list(PAPER_BUILD_ORDER) + [p.key for p in PAPERS if p.key not in PAPER_BUILD_ORDER]
     order = {f"paper:{k}": i for i, k in enumerate(keys)}
     for item in items:

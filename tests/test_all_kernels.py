@@ -2,7 +2,7 @@
 evaluation of the kernel's derived expressions (its steps and outputs, as the derivation hands
 them to the code generator, evaluated in mpmath at the same double inputs), and the C batch
 form against numpy bit for bit, at random points of the documented domain
-(runtime.kernel_domains).
+(tools.kernel_domains).
 
 Errors are relative to the largest output of the point (the natural scale); the measured
 maximum of each kernel is printed and the bound below sits near the largest measured.  For a
@@ -17,8 +17,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derive.core.papers import PAPERS
-from runtime.kernel_domains import kernel_arguments, points
+from common.papers import PAPERS
+from tools.kernel_domains import kernel_arguments, points
+from runtime.kernel_manifest import kernels
 from runtime.loader import load_c_library, load_python
 from tests.libm_parity import numpy_uses_libm
 
@@ -113,7 +114,7 @@ def test_c_batch_forms_equal_numpy_bitwise(key):
     (tests/libm_parity.py; else within twice the 50-digit bound)."""
     lib = load_c_library(key)
     mod = load_python(key)
-    prefix = {"wang_gui_xu": "wgx_", "barkin_elipe": "be_", "de_moraes": "dm_", "regular_precessions": "rp_"}[key]
+    batch_symbol = {k.name: k.symbols["c"]["batch"] for k in kernels(key)}      # the kernel manifest
     dp = ctypes.POINTER(ctypes.c_double)
     rng = np.random.default_rng(37)
     checked = 0
@@ -128,7 +129,7 @@ def test_c_batch_forms_equal_numpy_bitwise(key):
             py = mod.__dict__[name](*[c for c in cols])
         py = np.stack([np.asarray(o, dtype=float) for o in py], axis=-1) if isinstance(py, tuple) else np.asarray(py, dtype=float)
         py = py.reshape(n, -1)
-        fn = getattr(lib, prefix + name + "_n")
+        fn = getattr(lib, batch_symbol[name])
         fn.restype = None
         fn.argtypes = [ctypes.c_long] + [dp] * (len(args) + 1)
         out = np.zeros(py.size)

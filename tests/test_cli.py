@@ -63,7 +63,7 @@ def test_help_has_a_worked_example(paper, action):
 
 
 def test_every_paper_has_a_subcommand():
-    from derive.core.papers import PAPERS
+    from common.papers import PAPERS
     status, out, _ = run(["--help"])
     assert status == 0
     for p in PAPERS:
@@ -205,12 +205,12 @@ def test_point_json_equals_the_kernels_and_the_eigenvalues_of_D(wgx_py):
     # exact: the same kernel on the same floats
     assert d["linearly_stable"] is True and d["linearly_stable"] == wgx_py.linearly_stable(C.GM1, Re, eps, 1.0, 5e3, 6e3, 9e3)
     # the roots s^2 against the 50-digit roots of the derived characteristic polynomial of D (35)
-    # (runtime.wang_gui_xu.reference: the Omega-free derived coefficients in mpmath, no code shared
+    # (tools.wgx_reference: the Omega-free derived coefficients in mpmath, no code shared
     # with the kernels).  Not numpy.linalg.eigvals of D in double: for this small body
     # (I/(m R_e^2) ~ 1e-10) the entries of D carry the cancellation that equilibrium_char_coeffs
     # avoids (README "Accuracy"), and its eigenvalues are off by 4.5e-6 relative here.
     import mpmath
-    from runtime.wang_gui_xu.reference import reference_coeffs
+    from tools.wgx_reference import reference_coeffs
     A2, A0, B4, B2, B0 = reference_coeffs(C.GM1, Re, eps, 1.0, 5e3, 6e3, 9e3)
     with mpmath.workdps(50):
         ref_in = sorted(float(mpmath.re(r)) for r in mpmath.polyroots([9e3, A2, A0], maxsteps=200, extraprec=200))

@@ -13,7 +13,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from derive.core.papers import PAPERS
+from common.papers import PAPERS
 from runtime.loader import REPO_ROOT, load_python
 
 GEN = REPO_ROOT / "generated" / "c"

@@ -23,7 +23,7 @@ import sys
 import pytest
 
 from derive.core import build as B
-from derive.core.papers import PAPERS
+from common.papers import PAPERS
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GEN = ROOT / "generated"
@@ -48,10 +48,12 @@ def _committed_sections():
 def test_committed_generated_is_fresh(key):
     from tests.conftest import paper_build
     out = paper_build(key)
-    files, section = B.render_output(out, B.tool_versions())
+    files, kernels, section = B.render_output(out, B.tool_versions())
     assert sorted(files) == sorted(f for f in _tree(GEN) if f.split("/")[-1].split(".")[0] == key), STALE
     for rel, text in files.items():
         assert (GEN / rel).read_text() == text, f"{rel} differs. {STALE}"
+    committed = {p["key"]: p["kernels"] for p in json.loads((GEN / B.KERNEL_MANIFEST).read_text())["papers"]}
+    assert committed[key] == kernels, f"{B.KERNEL_MANIFEST}: the kernels of {key} differ. {STALE}"
     _, sections = _committed_sections()
     assert len(sections) == len(MODULES)
     assert sections[MODULES.index(key)].rstrip() == section.rstrip(), f"REPORT.md section {out.title!r} differs. {STALE}"
@@ -61,9 +63,16 @@ def test_report_frame_and_manifest_are_fresh():
     """REPORT.md = the template's frame around the committed sections; MANIFEST.json hashes the
     current inputs (derive/, templates/, requirements.txt, the option variables) and every file."""
     from derive.core import report
-    from derive.core.codegen import template_environment
+    from derive.core.backends.base import template_environment
     text, sections = _committed_sections()
     assert report.render(template_environment(ROOT / "templates"), sections, B.tool_versions()) == text, STALE
+    # kernels.json: the papers in PAPERS order (each paper's kernels: test_committed_generated_is_fresh);
+    # the files made from all papers (kernels.json, the backends' package files) are those of it
+    manifest = json.loads((GEN / B.KERNEL_MANIFEST).read_text())
+    assert [p["key"] for p in manifest["papers"]] == list(MODULES), STALE
+    package = B.package_outputs({p["key"]: p["kernels"] for p in manifest["papers"]})
+    for rel, text in package.items():
+        assert (GEN / rel).read_text() == text, f"{rel} differs. {STALE}"
     env = {v: os.environ.get(v) for v in B.OPTION_VARIABLES}
     assert not any(env.values()), f"option variables set in the test environment: {env}"
     man = json.loads((GEN / B.MANIFEST).read_text())

@@ -1,4 +1,4 @@
-"""Validation of the Lie-Hori normaliser (derive/core/lie_series.py) and of the numeric front
+"""Validation of the Lie-Hori normaliser (common/lie_series.py) and of the numeric front
 end runtime/normal_form.py (Birkhoff normal form, Kovalev-Savchenko test), before it is used
 on a satellite.  Every expected value carries its provenance.
 
@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derive.core import lie_series as ls
+from common import lie_series as ls
 from runtime import normal_form as nfm
 from runtime.normal_form import kovalev_savchenko, normal_form
 
@@ -596,7 +596,7 @@ def test_l4_arnold_determinant_and_abc():
 
 def test_l4_abc_by_the_independent_transcription():
     """ABC_recalled and D_published at one L4 point (mu = 1/50) against a computation that shares
-    no code with the normaliser (runtime.normal_form, derive.core.lie_series) nor with the two
+    no code with the normaliser (runtime.normal_form, common.lie_series) nor with the two
     formulas: the exact Taylor coefficients (l4_taylor_exact) at 40 digits; D from mpmath's
     eigenvectors of J P (for the eigenvalue i omega, v = a + i b, c = a^T J b: the columns
     (a, b)/sqrt(c), or (b, a)/sqrt(-c) with energy sign -1 when c < 0; eigenvectors of distinct
@@ -1043,7 +1043,7 @@ def test_definite_H2_is_stable_by_the_energy_whatever_the_resonances():
 
 
 def test_runtime_is_sympy_free():
-    """runtime.normal_form and derive.core.lie_series import neither SymPy nor scipy."""
+    """runtime.normal_form and common.lie_series import neither SymPy nor scipy."""
     import subprocess
     import sys
     code = ("import sys; import runtime.normal_form; "

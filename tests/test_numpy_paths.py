@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from derive.core.papers import PAPERS
+from common.papers import PAPERS
 from runtime.loader import load_python
-from runtime.kernel_domains import points
+from tools.kernel_domains import points
 from tests.libm_parity import numpy_uses_libm
 from tests.test_sanitizers import prototypes
 

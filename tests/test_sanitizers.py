@@ -8,44 +8,31 @@ Expected (documented in the headers): no sanitizer report and no crash anywhere;
 in the domain; scalar == batch bit for bit; with a NaN argument every output either is NaN or
 does not depend on that argument (equals the in-domain value), and predicates return 0.
 
-The driver is generated here from the headers' prototypes (a C main that reads the points from a
+The driver is generated here from the kernel manifest (generated/kernels.json) (a C main that reads the points from a
 file, calls <name> per point and <name>_n on all of them, and writes both)."""
 import math
-import re
 import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
-from derive.core.papers import PAPERS
+from common.papers import PAPERS
+from runtime.kernel_manifest import kernels
 from runtime.loader import REPO_ROOT
-from runtime.kernel_domains import points as _points
+from tools.kernel_domains import points as _points
 
 GEN = REPO_ROOT / "generated" / "c"
 N_POINTS = 20_000
 GARBAGE = (math.nan, math.inf, -math.inf, 0.0, -0.0, -1.0, 1e300, -1e300, 1e-300, 5e-324)
-PROTO = re.compile(r"^(double|void|int) (\w+)\((.*)\);$")
 
 
 def prototypes(module):
-    """[(name, return type, [(arg, width)], n_out)] of the scalar kernels in the header."""
-    out = []
-    for line in (GEN / f"{module}.h").read_text().splitlines():
-        m = PROTO.match(line.strip())
-        if not m or m.group(2).endswith("_n"):
-            continue
-        rtype, name, params = m.groups()
-        args, nout = [], 1
-        for p in params.split(", "):
-            pm = re.match(r"(?:const )?double (\w+)(?:\[(\d+)\])?$", p)
-            assert pm, p
-            if pm.group(1) == "out":
-                nout = int(pm.group(2))
-            else:
-                args.append((pm.group(1), int(pm.group(2) or 1)))
-        out.append((name, rtype, args, nout))
-    return out
+    """[(C name, return type, [(arg, width)], n_out)] of the scalar kernels, from the kernel
+    manifest (generated/kernels.json; tests/test_kernel_manifest.py checks it against the
+    header's prototypes)."""
+    rtype = {"predicate": "int", "value": "double", "array": "void"}
+    return [(k.symbols["c"]["scalar"], rtype[k.returns], k.widths, k.n_out) for k in kernels(module)]
 
 
 def _driver_source(module, protos):

@@ -58,8 +58,9 @@ def series_kernel(N):
         f"unrestricted.py (order N = {N}; harmonics 3..{N + 3}).",
         [Arg("psi0", "zero-order angle, a root of h0(psi0) = 0 [rad]"),
          Arg("beta", "beta = c m / mu = I/(mu R^2) [-]"), coeff_arg(N + 3)],
-        outs, steps=steps, equations=["be:eq16", "be:eq19", "be:p2", "be:r2", "be:psi2",
-                                      "be:p3", "be:r3", "be:psi3"])
+        # the entries that check the coefficients of orders 1..3; the series (16) itself is the
+        # ansatz (a definition, no registry entry)
+        outs, steps=steps, equations=["be:eq19", "be:order2", "be:p3-r3", "be:psi3"])
 
 
 def force_function_kernel():
@@ -75,7 +76,7 @@ def force_function_kernel():
         [Arg("r", "rho/a [-]"), Arg("psi", "angle from the radius vector to the body axis xi [rad]"),
          Arg("eps", "R/a [-]"), coeff_arg(FORCE_DEGREE)],
         [(name, sp.expand(e).xreplace(sub), f"{name} [-]") for name, e in derivs],
-        steps=steps, equations=["be:eq1", "be:eq2"])
+        steps=steps, equations=["be:eq2", "be:W"])
 
 
 def stability_kernels():
@@ -119,19 +120,19 @@ def restricted_kernels():
                "h0 = E3 = dU/dpsi / (3 G m0 m R^3 / (2 a^4)) (stationary iff 0) and stability\n"
                "margin -dE3/dpsi (the Hessian (7) is positive definite iff > 0).",
                psi_arg + a("C_3_1", "S_3_1", "C_3_3", "S_3_3"),
-               [("existence", e3, "E3(psi)"), ("margin", m3, "-dE3/dpsi")], equations=["be:eq7", "be:sec3"]),
+               [("existence", e3, "E3(psi)"), ("margin", m3, "-dE3/dpsi")], equations=["be:eq6", "be:eq7"]),
         Kernel("restricted4", "Restricted problem, fourth harmonics (Section 4): existence function\n"
                "E4 = dU/dpsi / (15 G m0 m R^4 / a^5) and stability margin -dE4/dpsi (> 0: stable).",
                psi_arg + a("C_4_2", "S_4_2", "C_4_4", "S_4_4"),
-               [("existence", e4, "E4(psi)"), ("margin", m4, "-dE4/dpsi")], equations=["be:eq7", "be:sec4"]),
+               [("existence", e4, "E4(psi)"), ("margin", m4, "-dE4/dpsi")], equations=["be:eq10", "be:eq7"]),
         Kernel("restricted3_reduced", "Conditions (8) in the reduced form: existence\n"
                "sin Phi + alpha sin(3 Phi + phi) and stability margin -(cos Phi + 3 alpha cos(3 Phi + phi)).",
                red_args, [("existence", r3[0], "(8) existence"), ("margin", r3[1], "(8) margin, > 0 stable")],
-               equations=["be:eq8"]),
+               equations=["be:eq8-existence", "be:eq8-stability"]),
         Kernel("restricted4_reduced", "Conditions (12): existence sin Phi + alpha~ sin(2 Phi + phi) and\n"
                "stability margin -(cos Phi + 2 alpha~ cos(2 Phi + phi)).",
                red_args, [("existence", r4[0], "(12) existence"), ("margin", r4[1], "(12) margin, > 0 stable")],
-               equations=["be:eq12"]),
+               equations=["be:eq12-existence", "be:eq12-stability"]),
         Kernel("zero_order_fourier", "Fourier coefficients of h0(psi) = E3 = sum_k a_k cos k psi + b_k sin k psi,\n"
                "k = 1, 3 (for finding all roots psi0 of the zero-order condition).",
                a("C_3_1", "S_3_1", "C_3_3", "S_3_3"),

@@ -1,6 +1,6 @@
 """`make derive`: run every paper's derivation, render templates, write generated/.
 
-The papers are listed once, in derive/core/papers.py (PAPERS); each paper package
+The papers are listed once, in common/papers.py (PAPERS); each paper package
 ``derive/<key>/`` exposes `build(progress) -> PaperOutput`.  The driver
   * renders the kernels of each paper through the templates,
   * writes REPORT.md from the formula registries,
@@ -21,10 +21,10 @@ import pathlib
 import sys
 import time
 
-from .papers import PAPERS, option_variables
+from common.papers import PAPERS, option_variables
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-INPUT_DIRS = ("derive", "templates")
+INPUT_DIRS = ("common", "derive", "templates")
 INPUT_FILES = ("requirements.txt",)
 MANIFEST = "MANIFEST.json"
 
@@ -102,24 +102,36 @@ def build_output(key, progress):
 
 
 def render_output(out, versions, progress=None):
-    """The generated files {relative path: text} of a built paper and its REPORT section."""
+    """The generated files {relative path: text} of a built paper in every backend, its kernel
+    manifest entries and its REPORT section.  Every equation id a kernel names must be an entry
+    of the paper's registry (the headers print them as "Implements")."""
     from . import report
-    from .codegen import render_kernels, template_environment
-    env = template_environment(ROOT / "templates")
+    from .codegen import PaperContext, render_paper
+    from .backends.base import template_environment
+    check_equation_tags(out)
     header = dict(out.header_info, tool_versions=", ".join(f"{k} {v}" for k, v in versions.items()))
     if progress is not None:
         progress(f"{out.key}: rendering {len(out.kernels)} kernels")
-    files = render_kernels(out.kernels, template_env=env, module=out.module, prefix=out.prefix,
-                           header_info=header)
-    return files, report.render_paper(env, out)
+    paper = PaperContext(module=out.module, prefix=out.prefix, header=header, extensions=dict(out.extensions))
+    files, kernels = render_paper(out.kernels, paper)
+    return files, kernels, report.render_paper(template_environment(ROOT / "templates"), out)
+
+
+def check_equation_tags(out):
+    """Stop the build if a kernel of ``out`` names an equation id that is not a registry entry."""
+    ids = {e.id for e in out.entries}
+    bad = [(k.name, tag) for k in out.kernels for tag in k.equations if tag not in ids]
+    if bad:
+        raise SystemExit(f"{out.key}: kernel equation tags that name no registry entry: "
+                         + ", ".join(f"{name}: {tag!r}" for name, tag in bad))
 
 
 def _build_paper(key, quiet, versions, t0=None):
     """Build one paper in a worker: derive, render its kernels and its REPORT section.
     Returns (files, report section, key) -- strings only, so nothing SymPy crosses processes."""
     progress = Progress(quiet, t0)                # t0: the parent's clock (fork keeps perf_counter)
-    files, section = render_output(build_output(key, progress), versions, progress)
-    return files, section, key
+    files, kernels, section = render_output(build_output(key, progress), versions, progress)
+    return files, kernels, section, key
 
 
 def generate(progress, workers=MAX_WORKERS):
@@ -129,7 +141,7 @@ def generate(progress, workers=MAX_WORKERS):
     import multiprocessing
 
     from . import report
-    from .codegen import template_environment
+    from .backends.base import template_environment
 
     versions = tool_versions()
     keys = [p.key for p in PAPERS]
@@ -140,19 +152,45 @@ def generate(progress, workers=MAX_WORKERS):
             futures = [pool.submit(_build_paper, k, progress.quiet, versions, progress.t0)
                        for k in sorted(keys, key=lambda k: -EXPECTED_SECONDS.get(k, 0))]
             for fut in concurrent.futures.as_completed(futures):
-                files, section, key = fut.result()
-                results[key] = (files, section)
+                files, kernels, section, key = fut.result()
+                results[key] = (files, kernels, section)
     else:
         for k in keys:
-            files, section, _ = _build_paper(k, progress.quiet, versions)
-            results[k] = (files, section)
+            files, kernels, section, _ = _build_paper(k, progress.quiet, versions)
+            results[k] = (files, kernels, section)
     files = {}
     for k in keys:
         files.update(results[k][0])
-    progress("writing REPORT.md")
+    progress("writing kernels.json, the backends' package files and REPORT.md")
+    files.update(package_outputs({k: results[k][1] for k in keys}))
     files["REPORT.md"] = report.render(template_environment(ROOT / "templates"),
-                                       [results[k][1] for k in keys], versions)
+                                       [results[k][2] for k in keys], versions)
     return files, versions
+
+
+KERNEL_MANIFEST = "kernels.json"
+
+
+def kernel_manifest(kernels_by_paper):
+    """generated/kernels.json as a dict: {"papers": [{"key", "kernels": [entry, ...]}, ...]} in
+    PAPERS order, kernels in header order (derive.core.codegen.manifest_entry)."""
+    return {"description": "Every generated kernel of every paper: its symbol in each language "
+                           "(scalar and batch form), arguments (unit, documented domain, packed "
+                           "width), outputs (shape, packing), equation ids (registry entries), op "
+                           "count.  Written by `make derive` (derive/core/build.py); the single "
+                           "source for drivers, samplers and front ends.",
+            "papers": [{"key": k, "kernels": kernels_by_paper[k]} for k in kernels_by_paper]}
+
+
+def package_outputs(kernels_by_paper):
+    """The files made from all papers together: kernels.json and each backend's package files
+    (e.g. a crate's Cargo.toml), {relative path: text}."""
+    from .backends import BACKENDS
+    manifest = kernel_manifest(kernels_by_paper)
+    files = {KERNEL_MANIFEST: json.dumps(manifest, indent=1, sort_keys=True) + "\n"}
+    for backend in BACKENDS:
+        files.update(backend.package_files(manifest))
+    return files
 
 
 #: rough derive time per paper [s] on the reference machine: the scheduling order of generate()

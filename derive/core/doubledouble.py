@@ -23,7 +23,9 @@ arguments, dd variables and integer constants) into a linear list of dd operatio
 (target-neutral), which both templates print:
 
   DDOp(out, op, args)   op in {"from", "add", "mul", "mul_d", "div"};
-                        args are names of dd temporaries or printed double constants.
+                        args are names (str) of dd temporaries or arguments, or integer
+                        constants (int, exact in double) that each backend spells as a
+                        double literal of its language.
 """
 from __future__ import annotations
 
@@ -75,7 +77,7 @@ class DDProgram:
     def _const(c):
         if not (c.is_Integer and abs(int(c)) < 2 ** 53):
             raise ValueError(f"dd evaluation needs integer constants exact in double, got {c}")
-        return f"{int(c)}.0"
+        return int(c)
 
     def _leaf(self, s):
         if s in self.defined:
@@ -123,7 +125,7 @@ class DDProgram:
         if e.is_Pow and e.exp.is_Integer:
             k = int(e.exp)
             if k < 0:
-                return self._emit("div", self._emit("from", "1.0"), self._eval(e.base ** (-k)))
+                return self._emit("div", self._emit("from", 1), self._eval(e.base ** (-k)))
             base = self._eval(e.base)
             acc = base
             for _ in range(k - 1):

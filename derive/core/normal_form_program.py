@@ -34,7 +34,7 @@ import math
 
 import sympy as sp
 
-from . import lie_series as LS
+from common import lie_series as LS
 from . import quartic_normal_form as QNF
 
 J4 = sp.Matrix([[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1], [0, 0, -1, 0]])

@@ -1,6 +1,6 @@
 """The fourth-order Birkhoff normal form in closed form, for generic cubic and quartic terms (the
 method of de Moraes et al. 2009, Sections 3-6, the generic form of their (38)-(41)), with the
-polynomial algebra of derive.core.lie_series.  Paper-neutral: the de Moraes kernel normal_form4
+polynomial algebra of common.lie_series.  Paper-neutral: the de Moraes kernel normal_form4
 and the regular-precession verdict kernels are built from it.
 
 Input: a 2-degree-of-freedom Hamiltonian in real symplectic normal coordinates
@@ -28,7 +28,7 @@ import functools
 import sympy as sp
 from sympy.polys.domains import QQ_I
 
-from . import lie_series as LS
+from common import lie_series as LS
 
 alpha1, alpha2 = sp.symbols("alpha1 alpha2", real=True)
 CUBIC = tuple(LS.monomials(4, 3))

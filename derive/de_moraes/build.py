@@ -1,11 +1,11 @@
 """de Moraes et al. (2009) entry point for `make derive`: registry entries + kernels.
 
-Options (environment variables, declared in derive/core/papers.py, part of the input hash):
+Options (environment variables, declared in common/papers.py, part of the input hash):
   DM_E_ORDER       order N of the eccentricity expansion of F1 (committed: 1, the paper's)
   DM_TAYLOR_ORDER  highest order of the derivative-tensor kernels (committed: 4, the order of the
                    normal form the Kovalev-Savchenko theorem needs; 6 gives the order-6 normal form)
 """
-from ..core.papers import PaperOutput, positive_int_option
+from common.papers import PaperOutput, positive_int_option
 
 PAPER = ("R. Vilhena de Moraes, R. E. S. Cabette, M. C. Zanardi, T. J. Stuchi, J. K. Formiga, \"Attitude "
          "stability of artificial satellites subject to gravity gradient torque\", Celest. Mech. Dyn. Astron. (2009)")

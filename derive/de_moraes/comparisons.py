@@ -8,7 +8,7 @@ import math
 
 import sympy as sp
 
-from ..core import lie_series as LS
+from common import lie_series as LS
 from ..core.registry import ERRATUM, Entry, check, checks_enabled
 from ..printed import de_moraes as PR
 from ..core import quartic_normal_form as NF
@@ -158,7 +158,7 @@ def section3_6_entries():
                      assumptions="the real normal variables after Step IV; lambda_i = i omega_i",
                      explanation="The same slip as (17): upsilon_i = lambda_i/2 is imaginary; it must be omega_i/2."))
     # (18)-(19) and canonicity of the complexification
-    # the complexification the normaliser uses (derive.core.lie_series; its canonicity, valence 1,
+    # the complexification the normaliser uses (common.lie_series; its canonicity, valence 1,
     # is tested in tests/test_normal_form.py) against the printed (18) and its inverse (19)
     Cm = sp.Matrix(LS.complexification_matrix(1, i_unit=sp.I, r=1 / sp.sqrt(2)))
     Cinv = sp.Matrix(LS.decomplexification_matrix(1, i_unit=sp.I, r=1 / sp.sqrt(2)))

@@ -127,8 +127,8 @@ def normal_form4_kernel():
     from ..core import quartic_normal_form as NF
     nf = NF.quartic_normal_form()
     cubic = Arg("h3", "coefficients of q1^a1 p1^b1 q2^a2 p2^b2, a1+b1+a2+b2 = 3, in the order of the "
-                      "components [-]", components=tuple(str(s) for s in NF.H3_SYMBOLS))
-    quartic = Arg("h4", "coefficients of the degree-4 monomials, same convention", components=tuple(str(s) for s in NF.H4_SYMBOLS))
+                      "components (q, p dimensionless: the unit of H, that of alpha1) [1/s]", components=tuple(str(s) for s in NF.H3_SYMBOLS))
+    quartic = Arg("h4", "coefficients of the degree-4 monomials, same convention [1/s]", components=tuple(str(s) for s in NF.H4_SYMBOLS))
     return Kernel(
         "normal_form4",
         "Fourth-order Birkhoff normal form of H = alpha1 (q1^2+p1^2)/2 + alpha2 (q2^2+p2^2)/2 + H3 + H4\n"

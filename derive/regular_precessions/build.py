@@ -1,10 +1,10 @@
 """Regular precessions entry point for `make derive`: kernels and registry entries.
 
-Option (environment variable, declared in derive/core/papers.py, part of the input hash):
+Option (environment variable, declared in common/papers.py, part of the input hash):
   RP_TAYLOR_ORDER  highest degree of the Taylor-coefficient kernels (committed: 4, what the
                    Kovalev-Savchenko theorem needs; 6 for a sixth-order analysis)
 """
-from ..core.papers import PaperOutput, positive_int_option
+from common.papers import PaperOutput, positive_int_option
 
 PAPER = ("V. V. Beletsky, Motion of an Artificial Satellite about its Center of Mass (1965; NASA TT F-429, "
          "1966): the regular precessions of a dynamically symmetric satellite on a circular orbit -- derived "

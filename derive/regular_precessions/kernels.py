@@ -57,7 +57,8 @@ def taylor_kernel(family, order=4):
         f"(derive/regular_precessions/symbols.py), packed by exponent tuples (a1, b1, a2, b2) in this\n"
         f"order: {packing}.",
         _args(family), [(_name(e), t[e], f"coefficient of q1^{e[0]} p1^{e[1]} q2^{e[2]} p2^{e[3]}") for e in keys],
-        steps=_trig_steps(family), equations=[f"rp:{family}-existence", f"rp:{family}-taylor"])
+        # no registry entry compares the Taylor coefficients (nothing printed): tests/regular_precessions
+        steps=_trig_steps(family), equations=[f"rp:{family}-existence"])
 
 
 def beta_kernel(family):
@@ -91,7 +92,9 @@ def normal_form_kernel(family):
         f"normal form's beta11, beta12, beta22, D0 (Kovalev-Savchenko: D0 != 0 without resonance of\n"
         f"order <= 4).  NaN where the linear part is not elliptic (the caller classifies).",
         _args(family), outputs, steps=steps + list(prog_steps), cse=False,
-        equations=[f"rp:{family}-linear", f"rp:{family}-normal-form"])
+        # the normal-form outputs (omega, Krein signs, beta, D0) have no registry entry (no print):
+        # tests/regular_precessions check them (two charts, frequency shifts)
+        equations=[f"rp:{family}-linear"])
 
 
 def kernels(order=4):

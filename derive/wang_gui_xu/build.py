@@ -1,5 +1,5 @@
 """Wang, Gui & Xu entry point for `make derive`: registry entries + kernels."""
-from ..core.papers import PaperOutput
+from common.papers import PaperOutput
 
 
 PAPER = ("Y. Wang, H. Gui, S. Xu, \"Stability of the relative equilibria of a rigid body in a "

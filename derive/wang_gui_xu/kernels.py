@@ -172,7 +172,8 @@ def kernels():
                "accurate to a few units of 1e-16 relative (tests/wang_gui_xu/test_accuracy.py).",
                eq_args,
                [(k, scale[k] * f, COEFF_DOCS[k]) for k, f in zip(coeff_names, (a2, a0, b4, b2, b0))],
-               steps=ND_STEPS, equations=["wgx:A.1-A.5", "wgx:eq17", "wgx:eq38"], dd=dd),
+               steps=ND_STEPS, equations=["wgx:A.1", "wgx:A.2", "wgx:A.3", "wgx:A.4", "wgx:A.5",
+                                         "wgx:eq17", "wgx:eq38"], dd=dd),
         Kernel("linearly_stable",
                "Linear-stability criterion (39)-(40) at the relative equilibrium (21):\n"
                "all roots s^2 of both factors of (38) real and negative.  Assumes m, Ixx, Iyy,\n"
@@ -205,7 +206,8 @@ def kernels():
                "Linear system matrix D(z_e) = B(z_e) Hess F(z_e), Eq. (35), Omega free; state order\n"
                "z = (Pi, gamma, R, P) of Eq. (9).  For eigenvalue cross-checks and benchmarks.",
                free_args, [(f"D{i}{j}", D[i, j], "D(z_e)") for i in range(12) for j in range(12)],
-               shape=(12, 12), equations=["wgx:eq22", "wgx:eq35"]),
+               # (22) is the rule D = B Hess F by which (35) is computed (no entry of its own)
+               shape=(12, 12), equations=["wgx:eq35"]),
         Kernel("linearisation_matrix",
                "Jacobian of the equations of motion (16), d(B grad H)/dz at z_e, Omega free.\n"
                "Equals system_matrix on the equilibrium manifold (Omega^2 = Omega_e^2).",

@@ -90,7 +90,7 @@ def dense_normaliser_times(orders=(4, 6, 8), repeat=3, seed=3):
     a stable non-resonant H2 with omega ~ 1.3, 0.7); targets < 1 s for orders 4 and 6, ~2 s for 8."""
     import random
     from ..normal_form import normal_form
-    from derive.core import lie_series as ls
+    from common import lie_series as ls
     out = {}
     for N in orders:
         rng = random.Random(seed)

@@ -7,6 +7,6 @@
   maps       stability maps over the (sigma_x, sigma_y) square
   figures    Figures 3-17 (``python -m runtime.wang_gui_xu.figures``, part of ``make figures``)
   bench      side-by-side timings (``make bench``)
-  accuracy   the kernels against the 50-digit reference (``make accuracy``)
-  reference  that reference: the derived expressions evaluated in mpmath (imports derive/)
+  accuracy   the kernels against the 50-digit reference (``make accuracy``), which is
+             tools/wgx_reference.py (the derived expressions in mpmath; imports derive/)
 """

@@ -12,7 +12,7 @@ import argparse
 import numpy as np
 
 from . import constants
-from . import reference as ref
+from tools import wgx_reference as ref
 from .ckernels import load_c, load_python
 
 

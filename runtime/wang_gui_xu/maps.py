@@ -140,7 +140,8 @@ def resolve_backend(backend):
         raise InputError(f"backend must be 'python' or 'c', got {backend!r}")
     from .ckernels import CKernels
     fn = getattr(backend, "linearly_stable_n", None) or blocked(backend.linearly_stable)
-    classical = backend if hasattr(backend, "classical_stable") else load_python()
+    # the classical region broadcasts in the numpy module (the C front end's scalar forms do not)
+    classical = backend if hasattr(backend, "classical_stable") and not isinstance(backend, CKernels) else load_python()
     label = ("c" if isinstance(backend, CKernels) else
              "python" if isinstance(backend, types.ModuleType) else type(backend).__name__)
     return label, fn, classical

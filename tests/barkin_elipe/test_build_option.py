@@ -13,13 +13,13 @@ def test_series_order_option(monkeypatch):
     not skip it), and the order-4 kernel renders (psi4 ...).  The committed tree is order 3."""
     from derive.barkin_elipe import build as be_build, kernels as be_kernels
     from derive.core import build as core_build
-    from derive.core.codegen import render_kernels, template_environment
+    from derive.core.codegen import render_kernels
     base = core_build.input_hash()
     monkeypatch.setenv("BE_ORDER", "4")
     assert be_build.series_order() == 4
     assert core_build.input_hash() != base
     k = be_kernels.series_kernel(4)
-    files = render_kernels([k], template_env=template_environment(ROOT / "templates"), module="be4",
+    files = render_kernels([k], module="be4",
                            prefix="be_", header_info=dict(title="t", paper="Barkin", equations="e",
                                                           derive_step="d", tool_versions="v"))
     assert "psi4" in files["python/be4.py"] and "out[11]" in files["c/be4.c"]

@@ -11,7 +11,7 @@ GEN = ROOT / "generated"
 
 def test_options_enter_the_hash_and_change_the_kernels(monkeypatch):
     from derive.core import build as core_build
-    from derive.core.codegen import render_kernels, template_environment
+    from derive.core.codegen import render_kernels
     from derive.de_moraes import build as dm_build, kernels as K
     base = core_build.input_hash()
     monkeypatch.setenv("DM_E_ORDER", "2")
@@ -19,7 +19,7 @@ def test_options_enter_the_hash_and_change_the_kernels(monkeypatch):
     monkeypatch.setenv("DM_TAYLOR_ORDER", "5")
     assert dm_build.taylor_order() == 5
     files = render_kernels([K.gravity_gradient_F1_kernel(2)],
-                           template_env=template_environment(ROOT / "templates"), module="dm2", prefix="dm_",
+                           module="dm2", prefix="dm_",
                            header_info=dict(title="t", paper="de Moraes", equations="e", derive_step="d", tool_versions="v"))
     py = files["python/dm2.py"]
     assert "e*e" in py and "e^2" in py                    # the e^2 Hansen terms and the doc of the order

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from runtime.wang_gui_xu import constants
-from runtime.wang_gui_xu import reference as ref
+from tools import wgx_reference as ref
 from runtime.wang_gui_xu.accuracy import measure_case
 
 from .test_runtime_kernels import omega_e_squared_model

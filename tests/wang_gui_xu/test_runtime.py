@@ -420,7 +420,7 @@ def test_blocked_numpy_kernel_equals_one_call(wgx_py):
     # runtime.wang_gui_xu.maps.blocked: same verdicts as one whole-array call (the kernel is elementwise),
     # including a ragged last block and broadcasting of scalar arguments.
     from runtime.wang_gui_xu.maps import blocked
-    from runtime.wang_gui_xu import reference as ref
+    from tools import wgx_reference as ref
     pts = ref.case_points(0.2, 5e7, 23)                       # 529 points
     whole = wgx_py.linearly_stable(*pts)
     got = blocked(wgx_py.linearly_stable, block=100)(pts[0][0], *pts[1:])

@@ -47,6 +47,10 @@ class PaperOutput:
     kernels: list            # derive.core.codegen.Kernel
     entries: list            # registry entries (derive.core.registry.Entry), checked
     notes: dict              # extra report sections {title: markdown}
+    extensions: dict = dataclasses.field(default_factory=dict)
+    #                          {backend name: template path}: the paper's own addition to that
+    #                          backend's module, e.g. a dict interface for numpy users
+    #                          (derive.core.codegen.PaperContext.extensions)
 
 
 def option_variables(papers=PAPERS):

@@ -14,9 +14,9 @@ import sympy as sp
 from derive.wang_gui_xu import equilibria, linear
 from derive.wang_gui_xu.symbols import PARAMS_EQUILIBRIUM, PARAMS_FREE_OMEGA, Omega
 
-from . import constants
-from .inertia import inertia_from_sigmas
-from .orbit import solve_Re
+from runtime.wang_gui_xu import constants
+from runtime.wang_gui_xu.inertia import inertia_from_sigmas
+from runtime.wang_gui_xu.orbit import solve_Re
 
 DPS = 50
 NAMES = ("A2", "A0", "B4", "B2", "B0")

@@ -67,7 +67,7 @@ def _points(module, args, rng, n):
 def _rp_elliptic(name, X):
     """Rows of X where the regular-precession normal-form kernel ``name`` is elliptic (its
     documented domain: b > 0, c > 0, b^2 > 4c; outside it returns NaN by design)."""
-    from .loader import load_python
+    from runtime.loader import load_python
     fn = getattr(load_python("regular_precessions"), name)
     with np.errstate(all="ignore"):
         b, c = (np.asarray(v, dtype=float) for v in fn(X[:, 0], X[:, 1])[:2])
@@ -94,20 +94,7 @@ def points(module, args, rng, n, kernel=None):
 
 
 def kernel_arguments(module):
-    """[(kernel name without prefix, [(arg, width)])] of the generated module, from the C header."""
-    import re
-    from .loader import _generated_dir
-    proto = re.compile(r"^(double|void|int) (\w+)\((.*)\);$")
-    out = []
-    for line in (_generated_dir() / "c" / f"{module}.h").read_text().splitlines():
-        m = proto.match(line.strip())
-        if not m or m.group(2).endswith("_n"):
-            continue
-        name, params = m.group(2), m.group(3)
-        args = []
-        for prm in params.split(", "):
-            pm = re.match(r"(?:const )?double (\w+)(?:\[(\d+)\])?$", prm)
-            if pm and pm.group(1) != "out":
-                args.append((pm.group(1), int(pm.group(2) or 1)))
-        out.append((name.split("_", 1)[1], args))
-    return out
+    """[(kernel name, [(arg, width)])] of the generated module, from the kernel manifest
+    (generated/kernels.json)."""
+    from runtime.kernel_manifest import kernels
+    return [(k.name, k.widths) for k in kernels(module)]
