@@ -1,6 +1,6 @@
 """Fourth-order Birkhoff coefficients of a 2-degree-of-freedom polynomial Hamiltonian, measured
 from its flow.  A test helper: it shares no code with the normaliser (runtime/normal_form.py,
-derive/core/lie_series.py) nor with the runtime's linear step; validated on closed forms in
+common/lie_series.py) nor with the runtime's linear step; validated on closed forms in
 tests/test_frequency_shift.py.
 
 Input: ``{(a1, b1, a2, b2): c}``, c the coefficient of q1^a1 p1^b1 q2^a2 p2^b2; the terms of

@@ -8,7 +8,8 @@ reach ~1e5, i.e. errors ~1e-11.  Evaluating such a factor in double-double arith
 
 Why hand-written: neither C99 nor numpy has a double-double type (mpmath is scalar and far
 slower).  The primitives are the classical error-free transformations, implemented in the
-templates (templates/c/doubledouble.c.j2, templates/python/doubledouble.py.j2):
+backends' templates (derive/core/backends/c/templates/doubledouble.c.j2,
+derive/core/backends/numpy/templates/doubledouble.py.j2):
 
   two_sum (Knuth 1969), quick_two_sum, split and two_prod (Veltkamp/Dekker 1971), and the
   accurate dd add / mul / div of the QD library (Hida, Li, Bailey 2001, "ieee_add",

@@ -4,6 +4,6 @@ folder ``derive/core/backends/<name>/`` whose ``__init__.py`` defines ``BACKEND`
 :class:`~derive.core.backends.base.Backend`), and its name in NAMES."""
 import importlib
 
-NAMES = ("c", "numpy")
+NAMES = ("c", "numpy", "fortran", "rust")
 
 BACKENDS = tuple(importlib.import_module(f"{__name__}.{name}").BACKEND for name in NAMES)
