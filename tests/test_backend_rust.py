@@ -41,19 +41,14 @@ import pytest
 
 from runtime import kernel_manifest
 from runtime.loader import REPO_ROOT, _build_lock, _generated_dir, load_c_library
+from tests.toolchains import find_cargo
 from tools.kernel_domains import points
 
 
-def _find_cargo():
-    found = shutil.which(os.environ.get("CARGO") or "cargo")
-    home = pathlib.Path.home() / ".cargo" / "bin" / "cargo"          # rustup's default place
-    return found or (str(home) if home.is_file() else None)
-
-
-CARGO = _find_cargo()
+CARGO = find_cargo()
 if CARGO is None:
-    print("test_backend_rust: cargo not found (set CARGO or install Rust): the Rust backend is not built or checked")
-    pytest.skip("cargo not found (set CARGO or install Rust): the Rust backend is not built or checked",
+    print("test_backend_rust: cargo (with rustc >= 1.68) not found (set CARGO or install Rust): the Rust backend is not built or checked")
+    pytest.skip("cargo (with rustc >= 1.68) not found (set CARGO or install Rust): the Rust backend is not built or checked",
                 allow_module_level=True)
 
 from tests.test_all_kernels import BOUND, _reference  # noqa: E402  (after the skip: mpmath, sympy)

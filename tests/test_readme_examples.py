@@ -8,6 +8,8 @@ toolchain skips its example with the reason; .ci/run installs them.
 
 Format in README.md: a line ``<!-- example LANG -->``, the fenced code block, then the first
 fenced ``text`` block after it: the expected standard output."""
+import os
+import pathlib
 import re
 import shutil
 import subprocess
@@ -16,6 +18,7 @@ import sys
 import pytest
 
 from runtime.loader import REPO_ROOT
+from tests.toolchains import find_cargo
 
 README = REPO_ROOT / "README.md"
 GEN = REPO_ROOT / "generated"
@@ -64,13 +67,15 @@ def _build_and_run(lang, code, tmp):
               GEN / "fortran" / "wang_gui_xu.f90", "example.f90", "-o", "example"], tmp)
         return _run([tmp / "example"], tmp).stdout
     if lang == "rust":
-        cargo = _need("cargo")
+        cargo = find_cargo()
+        if cargo is None:
+            pytest.skip("cargo (with rustc >= 1.68) not found: the README example is not compiled here")
         (tmp / "src").mkdir()
         (tmp / "src" / "main.rs").write_text(code)
         (tmp / "Cargo.toml").write_text(
             '[package]\nname = "example"\nversion = "0.1.0"\nedition = "2021"\n\n[dependencies]\n'
             f'satstab_kernels = {{ path = "{(GEN / "rust").as_posix()}" }}\n')
-        env = dict(__import__("os").environ, RUSTFLAGS="-D warnings",
+        env = dict(os.environ, RUSTFLAGS="-D warnings", PATH=str(pathlib.Path(cargo).parent) + os.pathsep + os.environ.get("PATH", ""),
                    CARGO_TARGET_DIR=str(REPO_ROOT / "build" / "rust" / "readme-example"))
         return _run([cargo, "run", "--offline", "--quiet"], tmp, env=env).stdout
     raise AssertionError(f"no build rule for README example language {lang!r}")
