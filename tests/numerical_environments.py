@@ -52,6 +52,9 @@ SENSITIVE = (
     "tests/de_moraes/test_runtime.py", "tests/de_moraes/test_kernels.py", "tests/de_moraes/test_series.py",
     "tests/de_moraes/test_geometry.py", "tests/regular_precessions/test_families.py",
     "tests/regular_precessions/test_dynamics.py",
+    # the other languages against C bit for bit and the 50-digit references, and the README's
+    # printed examples, under glibc's non-FMA libm variants (~27 s)
+    "tests/test_backend_fortran.py", "tests/test_backend_rust.py", "tests/test_readme_examples.py",
 )
 
 #: Where the values quoted as measured in tests/ come from (tests/README.md):

@@ -3,8 +3,10 @@ and C11 with gcc and clang, as C++11 and C++17 with g++ and clang++ (sources and
 with tcc; a C++ program links against the C objects through the headers' extern "C"; and the
 libraries built by every compiler give the numpy kernels' results bit for bit on sample points.
 
-Which compilers were found and exercised is printed (pytest -s, or the summary of skips): a
-compiler that is not installed is skipped, not failed (.ci/run installs clang when it can)."""
+Which toolchains were found and exercised (also gfortran and cargo, whose builds are in
+tests/test_backend_fortran.py and tests/test_backend_rust.py) is printed (pytest -s, or the
+summary of skips): a compiler that is not installed is skipped, not failed (.ci/run installs
+the missing ones when it can)."""
 import ctypes
 import os
 import shutil
@@ -26,7 +28,14 @@ FOUND = {cc: shutil.which(cc) for cc in sorted({c[0] for c in CONFIGS})}
 
 
 def test_report_compilers():
-    print("compilers found:", {k: v for k, v in FOUND.items() if v}, "missing:", [k for k, v in FOUND.items() if not v])
+    """Prints every toolchain found, C and C++ here and the other backends' (their strict builds:
+    gfortran -std=f2008 -Wall -Wextra -Werror -pedantic in tests/test_backend_fortran.py; cargo
+    build and clippy -D warnings in tests/test_backend_rust.py; each skips, saying so, when its
+    toolchain is missing)."""
+    from tests.toolchains import find_cargo
+    other = {"gfortran": shutil.which(os.environ.get("FC") or "gfortran"), "cargo": find_cargo()}
+    found = {**FOUND, **other}
+    print("toolchains found:", {k: v for k, v in found.items() if v}, "missing:", [k for k, v in found.items() if not v])
     assert FOUND["gcc"] and FOUND["g++"]          # the machine's own toolchain (Debian gcc, g++)
 
 
