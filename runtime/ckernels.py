@@ -24,8 +24,11 @@ _DP = ctypes.POINTER(ctypes.c_double)
 
 
 class _Scalar:
+    """A scalar kernel; ``raw`` is the typed ctypes function itself (pointers for packed
+    arguments and ``out``), for callers that manage their own buffers."""
+
     def __init__(self, fn, info):
-        self.info, self._fn = info, fn
+        self.info, self._fn, self.raw = info, fn, fn
         fn.restype = {"predicate": ctypes.c_int, "value": _D, "array": None}[info.returns]
         fn.argtypes = [_DP if a.width > 1 else _D for a in info.args] + ([_DP] if info.returns == "array" else [])
         self.__doc__ = info.description
@@ -54,8 +57,10 @@ class _Scalar:
 
 
 class _Batch:
+    """A batch kernel over arrays; ``raw`` is the typed ctypes function (n, pointers...)."""
+
     def __init__(self, fn, info):
-        self.info, self._fn = info, fn
+        self.info, self._fn, self.raw = info, fn, fn
         fn.restype = None
         fn.argtypes = [ctypes.c_long] + [_DP] * (len(info.args) + 1)
         self.__doc__ = f"{info.description} (batch form)"

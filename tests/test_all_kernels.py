@@ -71,6 +71,28 @@ def _reference(key, name, values):
         return [_real(f(*[env[n] for n in names])) for names, f in outs]
 
 
+def reference_error(key, name, info, cols, results, n):
+    """Largest error / output scale of ``results`` (rows of a kernel's outputs, e.g. another
+    language's scalar form) at the first ``n`` points of ``cols`` (one array per argument of the
+    manifest entry ``info``) against the 50-digit reference; predicates must agree exactly."""
+    worst = 0.0
+    for i in range(n):
+        vals = {}
+        for a, col in zip(info.args, cols):
+            if a.width == 1:
+                vals[a.name] = float(col[i])
+            else:
+                vals.update({comp: float(v) for comp, v in zip(a.components, col[i])})
+        ref = _reference(key, name, vals)
+        if info.returns == "predicate":
+            assert bool(results[i][0]) == bool(ref[0]), (name, i)
+            continue
+        r = np.array([float(x) for x in ref])
+        scale = max(float(np.max(np.abs(r))), 1e-300)
+        worst = max(worst, float(np.max(np.abs(np.asarray(results[i], dtype=float) - r))) / scale)
+    return worst
+
+
 CASES = [pytest.param(p.key, name, id=f"{p.key}.{name}", marks=pytest.mark.xdist_group(f"paper:{p.key}"))
          for p in PAPERS for name, _ in kernel_arguments(p.key)]
 

@@ -44,7 +44,7 @@ if GFORTRAN is None:
     pytest.skip("gfortran not installed (set FC or install gfortran): the Fortran backend is not "
                 "compiled or checked", allow_module_level=True)
 
-from tests.test_all_kernels import BOUND, _reference  # noqa: E402  (after the skip: mpmath, sympy)
+from tests.test_all_kernels import reference_error, BOUND  # noqa: E402  (after the skip: mpmath, sympy)
 
 BUILD_DIR = REPO_ROOT / "build" / "fortran"
 #: the flags the generated modules' headers state they compile warning-free with
@@ -267,21 +267,7 @@ def test_fortran_against_50_digit_evaluation(key, name):
     """The Fortran scalar form at the first points vs the 50-digit evaluation of the kernel's
     derived expressions (tests/test_all_kernels.py:_reference; needs the paper's build)."""
     k, cols, scalar, _, _ = paper_run(key)[name]
-    worst = 0.0
-    for i in range(N_REFERENCE):
-        vals = {}
-        for a, col in zip(k.args, cols):
-            if a.width == 1:
-                vals[a.name] = float(col[i])
-            else:
-                vals.update({comp: float(v) for comp, v in zip(a.components, col[i])})
-        ref = _reference(key, name, vals)
-        if k.returns == "predicate":
-            assert bool(scalar[i, 0]) == bool(ref[0]), (name, i)
-            continue
-        r = [float(x) for x in ref]
-        scale = max(max(abs(x) for x in r), 1e-300)
-        worst = max(worst, float(np.max(np.abs(scalar[i] - np.array(r)))) / scale)
+    worst = reference_error(key, name, k, cols, scalar, N_REFERENCE)
     print(f"{key}.{name}: max error / scale = {worst:.2e}")
     # bound: model, the stated bound of another test: tests/test_all_kernels.py's BOUND for the
     # numpy and C kernels, whose operations these are bit for bit (test_fortran_equals_c_bitwise)

@@ -51,7 +51,7 @@ if CARGO is None:
     pytest.skip("cargo (with rustc >= 1.68) not found (set CARGO or install Rust): the Rust backend is not built or checked",
                 allow_module_level=True)
 
-from tests.test_all_kernels import BOUND, _reference  # noqa: E402  (after the skip: mpmath, sympy)
+from tests.test_all_kernels import reference_error, BOUND  # noqa: E402  (after the skip: mpmath, sympy)
 
 BUILD_DIR = REPO_ROOT / "build" / "rust"
 CRATE = BUILD_DIR / "crate"
@@ -433,21 +433,7 @@ def test_rust_against_50_digit_evaluation(key, name):
     """The Rust scalar form at the first points vs the 50-digit evaluation of the kernel's
     derived expressions (tests/test_all_kernels.py:_reference; needs the paper's build)."""
     k, cols, scalar, _, _ = paper_run(key)[name]
-    worst = 0.0
-    for i in range(N_REFERENCE):
-        vals = {}
-        for a, col in zip(k.args, cols):
-            if a.width == 1:
-                vals[a.name] = float(col[i])
-            else:
-                vals.update({comp: float(v) for comp, v in zip(a.components, col[i])})
-        ref = _reference(key, name, vals)
-        if k.returns == "predicate":
-            assert bool(scalar[i, 0]) == bool(ref[0]), (name, i)
-            continue
-        r = [float(x) for x in ref]
-        scale = max(max(abs(x) for x in r), 1e-300)
-        worst = max(worst, float(np.max(np.abs(scalar[i] - np.array(r)))) / scale)
+    worst = reference_error(key, name, k, cols, scalar, N_REFERENCE)
     print(f"{key}.{name}: max error / scale = {worst:.2e}")
     # bound: model, the bound of test_all_kernels.py (BOUND: measured there for numpy and C,
     # whose operations these are)

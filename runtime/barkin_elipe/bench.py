@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from ..loader import REPO_ROOT, load_c_library, load_python
+from ..loader import REPO_ROOT, load_python
 from ..timing import best_time, format_scalar_table, scalar_call_table, time_c_driver
 
 _DERIVE_SNIPPET = r"""
@@ -88,11 +88,9 @@ def _per_call(fn, n, repeat):
 def c_times(be, calls=1_000_000):
     K, M = len(be.SERIES_COEFFICIENTS), 3 * be.SERIES_ORDER
     per_call = time_c_driver(_DRIVER % {"K": K, "M": M, "CALLS": calls}, "barkin_elipe")
-    lib = load_c_library("barkin_elipe")
-    fn = lib.be_series_coefficients_packed
+    from ..ckernels import load
+    fn = load("barkin_elipe").series_coefficients_packed.raw     # typed from generated/kernels.json
     dp = ctypes.POINTER(ctypes.c_double)
-    fn.argtypes = [ctypes.c_double, ctypes.c_double, dp, dp]
-    fn.restype = None
     c = np.linspace(0.01, 0.2, K)
     out = np.zeros(M)
     cp, op = c.ctypes.data_as(dp), out.ctypes.data_as(dp)

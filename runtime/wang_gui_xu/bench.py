@@ -148,7 +148,7 @@ def run(n, n_eig, repeat, seed=0, tol=1e-8, block=16384, derive=True, quick=Fals
         raw_out = np.zeros(N, dtype=np.float64)        # the kernel writes a 1.0/0.0 mask
         ptrs = [a.ctypes.data_as(dp) for a in args]
         optr = raw_out.ctypes.data_as(dp)
-        raw = getattr(ck.lib, "wgx_linearly_stable_n")   # argtypes set by the front end
+        raw = ck.linearly_stable_n.raw          # the ctypes function, typed from kernels.json
         s, _ = best_time(lambda: raw(N, *ptrs, optr), repeat)
         t["c_raw_ctypes"] = s / N * 1e9
         if not np.array_equal(raw_out != 0, stable_c):
