@@ -2,8 +2,9 @@
 
 One key per paper.  The key names the paper's folder everywhere it has one
 (``derive/<key>/``, ``runtime/<key>/``, ``tests/<key>/``), its printed transcription
-(``derive/printed/<key>.py``) and its generated files (``generated/{c,python}/<key>.*``).
-The short ``prefix`` names its C symbols (``wgx_``) and its registry ids (``wgx:eq17``);
+(``derive/printed/<key>.py``) and its generated files (``generated/<language>/<key>.*``, ``generated/rust/src/<key>.rs``).
+The short ``prefix`` names its symbols where a language has one flat namespace (C and Fortran:
+``wgx_``; a backend decides where it applies) and its registry ids (``wgx:eq17``);
 both are interfaces of the vendored code and stay as they are.
 
 Adding a paper (see README, "Adding a paper"): a package ``derive/<key>/`` whose
@@ -41,8 +42,8 @@ class PaperOutput:
     """What a paper's ``build(progress)`` hands to the driver."""
     key: str                 # progress label of the paper
     title: str               # report section title
-    module: str              # generated file stem: generated/{c,python}/<module>.* (= Paper.key)
-    prefix: str              # C symbol prefix, e.g. "wgx_"
+    module: str              # generated file stem: generated/<language>/<module>.* (= Paper.key)
+    prefix: str              # the paper's symbol prefix, e.g. "wgx_" (backends decide where)
     header_info: dict        # template variables of the generated file headers
     kernels: list            # derive.core.codegen.Kernel
     entries: list            # registry entries (derive.core.registry.Entry), checked
