@@ -22,7 +22,7 @@ class KernelArg:
     name: str
     doc: str
     unit: str
-    domain: str
+    domain: tuple              # conditions (Python syntax) that must all hold; () for any real
     width: int                 # doubles per point (1, or the packed components)
     components: tuple
 
@@ -56,7 +56,8 @@ def _info(d):
     return KernelInfo(
         paper=d["paper"], name=d["name"], description=d["description"],
         equations=tuple(d["equations"]), returns=d["returns"],
-        args=tuple(KernelArg(a["name"], a["doc"], a["unit"], a["domain"], a["width"], tuple(a["components"]))
+        args=tuple(KernelArg(a["name"], a["doc"], a["unit"], tuple(a["domain"]), a["width"],
+                                 tuple(a["components"]))
                    for a in d["args"]),
         outputs=tuple((o["name"], o["doc"]) for o in d["outputs"]), shape=tuple(d["shape"]),
         symbols=d["symbols"], ops=d["ops"])

@@ -133,3 +133,34 @@ def test_typed_c_front_end_calls_every_kernel_like_numpy(key):
             scale = np.maximum(np.abs(ref).reshape(len(X), -1).max(axis=1), 1e-300)
             err = np.abs(batch - ref).reshape(len(X), -1).max(axis=1) / scale
             assert np.all(err <= 2 * BOUND), (k.name, err.max())
+
+
+def _domain_names(condition):
+    import ast
+    return {n.id for n in ast.walk(ast.parse(condition, mode="eval")) if isinstance(n, ast.Name)}
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_documented_domains_hold_at_the_samplers_points(key):
+    """Every argument's documented domain (Arg.domain: conditions in Python syntax, printed in
+    the headers) names only the kernel's arguments, and holds at every point the in-domain
+    sampler (tools/kernel_domains.py) draws for the kernel: the two statements of the domain --
+    the one users read and the one the tests use -- agree."""
+    import math
+    rng = np.random.default_rng(11)
+    checked = 0
+    for k in kernel_manifest.kernels(key):
+        names = {a.name for a in k.args}
+        conditions = [c for a in k.args for c in a.domain]
+        for c in conditions:
+            assert _domain_names(c) <= names | {"abs", "pi"}, f"{k.name}: domain {c!r} names no argument"
+        X = points(key, k.widths, rng, 200, kernel=k.name)
+        for row in X:
+            values, j = {"abs": abs, "pi": math.pi}, 0
+            for a in k.args:
+                values[a.name] = float(row[j]) if a.width == 1 else [float(v) for v in row[j:j + a.width]]
+                j += a.width
+            for c in conditions:
+                assert eval(c, {"__builtins__": {}}, values), f"{k.name}: sampled {values} outside {c!r}"
+                checked += 1
+    assert checked > 0                  # every paper documents some domain

@@ -57,7 +57,7 @@ def series_kernel(N):
         f"(dE3/dpsi0 != 0).  Derived by the recursive algorithm of derive/barkin_elipe/\n"
         f"unrestricted.py (order N = {N}; harmonics 3..{N + 3}).",
         [Arg("psi0", "zero-order angle, a root of h0(psi0) = 0 [rad]"),
-         Arg("beta", "beta = c m / mu = I/(mu R^2) [-]"), coeff_arg(N + 3)],
+         Arg("beta", "beta = c m / mu = I/(mu R^2) [-]", domain=("beta > 0",)), coeff_arg(N + 3)],
         # the entries that check the coefficients of orders 1..3; the series (16) itself is the
         # ansatz (a definition, no registry entry)
         outs, steps=steps, equations=["be:eq19", "be:order2", "be:p3-r3", "be:psi3"])
@@ -73,8 +73,8 @@ def force_function_kernel():
         f"Force function (1) in the planar configuration and its first and second derivatives,\n"
         f"nondimensional: u = U/(mu n^2 a^2) = (1/r)[1 + sum_(n=3..{FORCE_DEGREE}) (eps/r)^n Theta_n(psi)],\n"
         f"with G m0 m = mu n^2 a^3 (harmonics.py).",
-        [Arg("r", "rho/a [-]"), Arg("psi", "angle from the radius vector to the body axis xi [rad]"),
-         Arg("eps", "R/a [-]"), coeff_arg(FORCE_DEGREE)],
+        [Arg("r", "rho/a [-]", domain=("r > 0",)), Arg("psi", "angle from the radius vector to the body axis xi [rad]"),
+         Arg("eps", "R/a [-]", domain=("0 < eps < 1",)), coeff_arg(FORCE_DEGREE)],
         [(name, sp.expand(e).xreplace(sub), f"{name} [-]") for name, e in derivs],
         steps=steps, equations=["be:eq2", "be:W"])
 
@@ -83,8 +83,8 @@ def stability_kernels():
     A = UN.nondimensional_stability(FORCE_DEGREE)
     steps, sub = trig_steps(psi, FORCE_DEGREE, "t")
     A = [sp.expand(sp.together(a)).xreplace(sub) for a in A]
-    args = [Arg("r", "rho/a [-]"), Arg("p", "P_psi/(I n) [-]"), Arg("psi", "angle psi [rad]"),
-            Arg("eps", "R/a [-]"), Arg("beta", "c m / mu [-]"), coeff_arg(FORCE_DEGREE)]
+    args = [Arg("r", "rho/a [-]", domain=("r > 0",)), Arg("p", "P_psi/(I n) [-]"), Arg("psi", "angle psi [rad]"),
+            Arg("eps", "R/a [-]", domain=("0 < eps < 1",)), Arg("beta", "c m / mu [-]", domain=("beta > 0",)), coeff_arg(FORCE_DEGREE)]
     num11, den11 = sp.fraction(sp.together(A[0]))
     return [
         Kernel("stability_form",

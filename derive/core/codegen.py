@@ -27,12 +27,20 @@ import sympy as sp
 class Arg:
     """One kernel argument.  ``doc`` is its meaning with its unit in brackets
     ("[rad]", "[-]" for a dimensionless one); ``components`` names the entries of a packed
-    array argument, in order; ``domain`` states the documented domain where the doc does not
-    (e.g. "L2 > 0"), for the kernel manifest."""
+    array argument, in order; ``domain`` is the documented domain: conditions in Python syntax
+    on this argument and possibly others of the kernel (e.g. ``("L2 > 0",)``, ``("abs(L1) <= L2",)``,
+    ``("0 <= e < 1",)``; names: the kernel's arguments, ``abs``, ``pi``), all of which must hold;
+    empty for any real.  The headers print it; the kernel manifest carries it, and the tests
+    evaluate it on the argument samplers' points (tests/test_kernel_manifest.py)."""
     name: str
     doc: str          # meaning and units
     components: tuple = ()   # packed array argument: names of its entries, in order
-    domain: str = ""
+    domain: tuple = ()
+
+    @property
+    def described(self):
+        """The doc followed by the domain ("...; domain: L2 > 0"), as every backend prints it."""
+        return f"{self.doc}; domain: {', '.join(self.domain)}" if self.domain else self.doc
 
     @property
     def width(self):
@@ -198,7 +206,7 @@ def manifest_entry(model: KernelModel, paper: PaperContext, backends) -> dict:
         "description": k.doc,
         "equations": list(k.equations),
         "returns": model.returns,
-        "args": [{"name": a.name, "doc": a.doc, "unit": a.unit, "domain": a.domain or None,
+        "args": [{"name": a.name, "doc": a.doc, "unit": a.unit, "domain": list(a.domain),
                   "width": a.width, "components": list(a.components)} for a in k.args],
         "outputs": [{"name": name, "doc": doc} for name, _, doc in k.outputs],
         "shape": list(k.shape) if k.shape else [len(k.outputs)] if model.returns == "array" else [],

@@ -19,15 +19,18 @@ from .derivatives import VARIABLES, multi_indices
 from .symbols import A, B, C, L1, L2, L3, a, e, g, h, i_orb, l, l1, l2, l3, mu
 
 ARGS = [
-    Arg("L1", "Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]"),
-    Arg("L2", "Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]"),
-    Arg("L3", "Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]"),
+    Arg("L1", "Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]", domain=("abs(L1) <= L2",)),
+    Arg("L2", "Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]", domain=("L2 > 0",)),
+    Arg("L3", "Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]",
+        domain=("abs(L3) <= L2",)),
     Arg("l1", "Andoyer l1 [rad]"), Arg("l2", "Andoyer l2 [rad]"), Arg("l3", "Andoyer l3 [rad]"),
     Arg("l", "mean anomaly [rad]"), Arg("g", "argument of perigee [rad]"),
     Arg("h", "longitude of the ascending node [rad]"),
-    Arg("a", "semi-major axis [m]"), Arg("e", "eccentricity [-]"), Arg("i", "orbital inclination [rad]"),
-    Arg("A", "principal moment about body x [kg m^2]"), Arg("B", "principal moment about body y [kg m^2]"),
-    Arg("C", "principal moment about body z [kg m^2]"), Arg("mu", "G M_Earth [m^3/s^2]"),
+    Arg("a", "semi-major axis [m]", domain=("a > 0",)), Arg("e", "eccentricity [-]", domain=("0 <= e < 1",)), Arg("i", "orbital inclination [rad]"),
+    Arg("A", "principal moment about body x [kg m^2]", domain=("A > 0",)),
+    Arg("B", "principal moment about body y [kg m^2]", domain=("B > 0",)),
+    Arg("C", "principal moment about body z [kg m^2]", domain=("C > 0", "A < B + C", "B < A + C", "C < A + B")),
+    Arg("mu", "G M_Earth [m^3/s^2]", domain=("mu > 0",)),
 ]
 ARG_SYMBOLS = (L1, L2, L3, l1, l2, l3, l, g, h, a, e, i_orb, A, B, C, mu)
 
@@ -136,7 +139,8 @@ def normal_form4_kernel():
         "D0 = -(beta11 alpha2^2 - 2 beta12 alpha1 alpha2 + beta22 alpha1^2).  Closed form of the Lie-Hori\n"
         "steps (24)-(30) for generic H3, H4 (derive/core/quartic_normal_form.py).  Valid without resonance of\n"
         "order <= 4 (alpha1, alpha2 != 0, alpha1 != +-2 alpha2, +-3 alpha2, +-alpha2, alpha2 != +-3 alpha1 ...).",
-        [Arg("alpha1", "signed frequency of mode 1 [1/s]"), Arg("alpha2", "signed frequency of mode 2 [1/s]"),
+        [Arg("alpha1", "signed frequency of mode 1 [1/s]", domain=("alpha1 != 0",)),
+         Arg("alpha2", "signed frequency of mode 2 [1/s]", domain=("alpha2 != 0",)),
          cubic, quartic],
         [("beta11", nf["beta11"], "beta11 of (41)"), ("beta12", nf["beta12"], "beta12 of (41)"),
          ("beta22", nf["beta22"], "beta22 of (41)"), ("D0", nf["D0"], "D0 of (41), condition 3")],

@@ -27,10 +27,11 @@ from .symbols import c0, s0, theta0
 #: the chart used for each family's kernels: regular on the whole family
 CHART = {"cylindrical": "r", "conical": "r", "hyperboloidal": "t"}
 
-ALPHA = Arg("alpha", "C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]")
+ALPHA = Arg("alpha", "C/A, the axial over the equatorial moment of inertia [-]", domain=("0 < alpha <= 2",))
 BETA = Arg("beta", "r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along "
                    "the axis (+e_n for the cylindrical precession; beta = 1: at rest in the orbital frame) [-]")
-THETA0 = Arg("theta0", "precession angle between the symmetry axis and the orbit normal e_n [rad]")
+THETA0 = Arg("theta0", "precession angle between the symmetry axis and the orbit normal e_n [rad]",
+             domain=("0 < theta0 < pi",))
 
 
 def _args(family):

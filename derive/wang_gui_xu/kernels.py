@@ -36,10 +36,18 @@ ARG_DOCS = {
     "B0": "coefficient B0 of (38) [kg^3 m^4 s^-6]",
 }
 COEFF_DOCS = {k: ARG_DOCS[k].replace("coefficient ", "") for k in ("A2", "A0", "B4", "B2", "B0")}
+#: documented domains (Arg.domain): positive parameters; the moments of inertia of a rigid body
+#: (positive, the triangle inequalities; equivalent to |sigma_x|, |sigma_y| < 1, Eq. (42))
+ARG_DOMAINS = {
+    "mu": ("mu > 0",), "Omega": ("Omega > 0",), "Re": ("Re > 0",), "m": ("m > 0",),
+    "Ixx": ("Ixx > 0",), "Iyy": ("Iyy > 0",),
+    "Izz": ("Izz > 0", "Ixx < Iyy + Izz", "Iyy < Ixx + Izz", "Izz < Ixx + Iyy"),
+    "sigma_x": ("-1 < sigma_x < 1",), "sigma_y": ("-1 < sigma_y < 1",),
+}
 
 
 def args(*names):
-    return [Arg(n, ARG_DOCS[n]) for n in names]
+    return [Arg(n, ARG_DOCS[n], domain=ARG_DOMAINS.get(n, ())) for n in names]
 
 
 # ---- nondimensional variables as generated-code steps -------------------------------------

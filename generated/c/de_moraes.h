@@ -32,22 +32,22 @@ extern "C" {
  * R1, R3 frame rotations; cos J2 = L1/L2, cos II2 = L3/L2; sign of (A.1): U is the
  * potential energy (F = T + U); these reproduce the legible lines of (A.11).
  *
- *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
- *   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
- *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+ *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+ *   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+ *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
  *   l1: Andoyer l1 [rad]
  *   l2: Andoyer l2 [rad]
  *   l3: Andoyer l3 [rad]
  *   l: mean anomaly [rad]
  *   g: argument of perigee [rad]
  *   h: longitude of the ascending node [rad]
- *   a: semi-major axis [m]
- *   e: eccentricity [-]
+ *   a: semi-major axis [m]; domain: a > 0
+ *   e: eccentricity [-]; domain: 0 <= e < 1
  *   i: orbital inclination [rad]
- *   A: principal moment about body x [kg m^2]
- *   B: principal moment about body y [kg m^2]
- *   C: principal moment about body z [kg m^2]
- *   mu: G M_Earth [m^3/s^2]
+ *   A: principal moment about body x [kg m^2]; domain: A > 0
+ *   B: principal moment about body y [kg m^2]; domain: B > 0
+ *   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+ *   mu: G M_Earth [m^3/s^2]; domain: mu > 0
  * Returns F1: F1 [kg m^2/s^2]
  * Implements: dm:A.1, dm:eq3, dm:A.11.  Operation count (after CSE): 301.
  */
@@ -59,22 +59,22 @@ void dm_gravity_gradient_F1_n(long n, const double *L1_v, const double *L2_v, co
  * dm_hamiltonian: Attitude Hamiltonian F = T_r (A.7) + F1 (A.11, derived) [kg m^2/s^2]; the Kepler energy
  * -mu M/(2a) of (A.8) (constant on the fixed orbit) is omitted.
  *
- *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
- *   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
- *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+ *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+ *   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+ *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
  *   l1: Andoyer l1 [rad]
  *   l2: Andoyer l2 [rad]
  *   l3: Andoyer l3 [rad]
  *   l: mean anomaly [rad]
  *   g: argument of perigee [rad]
  *   h: longitude of the ascending node [rad]
- *   a: semi-major axis [m]
- *   e: eccentricity [-]
+ *   a: semi-major axis [m]; domain: a > 0
+ *   e: eccentricity [-]; domain: 0 <= e < 1
  *   i: orbital inclination [rad]
- *   A: principal moment about body x [kg m^2]
- *   B: principal moment about body y [kg m^2]
- *   C: principal moment about body z [kg m^2]
- *   mu: G M_Earth [m^3/s^2]
+ *   A: principal moment about body x [kg m^2]; domain: A > 0
+ *   B: principal moment about body y [kg m^2]; domain: B > 0
+ *   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+ *   mu: G M_Earth [m^3/s^2]; domain: mu > 0
  * Returns F: F [kg m^2/s^2]
  * Implements: dm:A.7, dm:A.10.  Operation count (after CSE): 349.
  */
@@ -85,22 +85,22 @@ void dm_hamiltonian_n(long n, const double *L1_v, const double *L2_v, const doub
 /*
  * dm_equations_of_motion: Hamilton's equations (4) for F = T_r + F1: the time derivatives of (l1, L1, l2, L2, l3, L3).
  *
- *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
- *   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
- *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+ *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+ *   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+ *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
  *   l1: Andoyer l1 [rad]
  *   l2: Andoyer l2 [rad]
  *   l3: Andoyer l3 [rad]
  *   l: mean anomaly [rad]
  *   g: argument of perigee [rad]
  *   h: longitude of the ascending node [rad]
- *   a: semi-major axis [m]
- *   e: eccentricity [-]
+ *   a: semi-major axis [m]; domain: a > 0
+ *   e: eccentricity [-]; domain: 0 <= e < 1
  *   i: orbital inclination [rad]
- *   A: principal moment about body x [kg m^2]
- *   B: principal moment about body y [kg m^2]
- *   C: principal moment about body z [kg m^2]
- *   mu: G M_Earth [m^3/s^2]
+ *   A: principal moment about body x [kg m^2]; domain: A > 0
+ *   B: principal moment about body y [kg m^2]; domain: B > 0
+ *   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+ *   mu: G M_Earth [m^3/s^2]; domain: mu > 0
  *   out[0] = dl1dt: dl1/dt = dF/dL1 [rad/s]
  *   out[1] = dL1dt: dL1/dt = -dF/dl1 [kg m^2/s^2]
  *   out[2] = dl2dt: dl2/dt = dF/dL2 [rad/s]
@@ -116,22 +116,22 @@ void dm_equations_of_motion_n(long n, const double *L1_v, const double *L2_v, co
 /*
  * dm_hessian: Hessian P (9) of F in w = (l2, L2, l3, L3), row-major 4x4 (L1 and the orbit are parameters).
  *
- *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
- *   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
- *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+ *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+ *   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+ *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
  *   l1: Andoyer l1 [rad]
  *   l2: Andoyer l2 [rad]
  *   l3: Andoyer l3 [rad]
  *   l: mean anomaly [rad]
  *   g: argument of perigee [rad]
  *   h: longitude of the ascending node [rad]
- *   a: semi-major axis [m]
- *   e: eccentricity [-]
+ *   a: semi-major axis [m]; domain: a > 0
+ *   e: eccentricity [-]; domain: 0 <= e < 1
  *   i: orbital inclination [rad]
- *   A: principal moment about body x [kg m^2]
- *   B: principal moment about body y [kg m^2]
- *   C: principal moment about body z [kg m^2]
- *   mu: G M_Earth [m^3/s^2]
+ *   A: principal moment about body x [kg m^2]; domain: A > 0
+ *   B: principal moment about body y [kg m^2]; domain: B > 0
+ *   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+ *   mu: G M_Earth [m^3/s^2]; domain: mu > 0
  *   out[16]: d2F/dl2 dl2, row-major 4x4
  * Implements: dm:eq9.  Operation count (after CSE): 2750.
  */
@@ -144,22 +144,22 @@ void dm_hessian_n(long n, const double *L1_v, const double *L2_v, const double *
  * tuples (a1, b1, a2, b2) of (l2, L2, l3, L3) in this order: 3000, 2100, 2010, 2001, 1200, 1110, 1101, 1020, 1011, 1002, 0300, 0210, 0201, 0120, 0111, 0102, 0030, 0021, 0012, 0003.
  * The Taylor coefficient of l2^a1 L2^b1 l3^a2 L3^b2 is the derivative / (a1! b1! a2! b2!).
  *
- *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
- *   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
- *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+ *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+ *   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+ *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
  *   l1: Andoyer l1 [rad]
  *   l2: Andoyer l2 [rad]
  *   l3: Andoyer l3 [rad]
  *   l: mean anomaly [rad]
  *   g: argument of perigee [rad]
  *   h: longitude of the ascending node [rad]
- *   a: semi-major axis [m]
- *   e: eccentricity [-]
+ *   a: semi-major axis [m]; domain: a > 0
+ *   e: eccentricity [-]; domain: 0 <= e < 1
  *   i: orbital inclination [rad]
- *   A: principal moment about body x [kg m^2]
- *   B: principal moment about body y [kg m^2]
- *   C: principal moment about body z [kg m^2]
- *   mu: G M_Earth [m^3/s^2]
+ *   A: principal moment about body x [kg m^2]; domain: A > 0
+ *   B: principal moment about body y [kg m^2]; domain: B > 0
+ *   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+ *   mu: G M_Earth [m^3/s^2]; domain: mu > 0
  *   out[0] = d3_3000: d^3F / dl2^3 dL2^0 dl3^0 dL3^0
  *   out[1] = d3_2100: d^3F / dl2^2 dL2^1 dl3^0 dL3^0
  *   out[2] = d3_2010: d^3F / dl2^2 dL2^0 dl3^1 dL3^0
@@ -191,22 +191,22 @@ void dm_derivatives3_n(long n, const double *L1_v, const double *L2_v, const dou
  * tuples (a1, b1, a2, b2) of (l2, L2, l3, L3) in this order: 4000, 3100, 3010, 3001, 2200, 2110, 2101, 2020, 2011, 2002, 1300, 1210, 1201, 1120, 1111, 1102, 1030, 1021, 1012, 1003, 0400, 0310, 0301, 0220, 0211, 0202, 0130, 0121, 0112, 0103, 0040, 0031, 0022, 0013, 0004.
  * The Taylor coefficient of l2^a1 L2^b1 l3^a2 L3^b2 is the derivative / (a1! b1! a2! b2!).
  *
- *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
- *   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
- *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+ *   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+ *   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+ *   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
  *   l1: Andoyer l1 [rad]
  *   l2: Andoyer l2 [rad]
  *   l3: Andoyer l3 [rad]
  *   l: mean anomaly [rad]
  *   g: argument of perigee [rad]
  *   h: longitude of the ascending node [rad]
- *   a: semi-major axis [m]
- *   e: eccentricity [-]
+ *   a: semi-major axis [m]; domain: a > 0
+ *   e: eccentricity [-]; domain: 0 <= e < 1
  *   i: orbital inclination [rad]
- *   A: principal moment about body x [kg m^2]
- *   B: principal moment about body y [kg m^2]
- *   C: principal moment about body z [kg m^2]
- *   mu: G M_Earth [m^3/s^2]
+ *   A: principal moment about body x [kg m^2]; domain: A > 0
+ *   B: principal moment about body y [kg m^2]; domain: B > 0
+ *   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+ *   mu: G M_Earth [m^3/s^2]; domain: mu > 0
  *   out[0] = d4_4000: d^4F / dl2^4 dL2^0 dl3^0 dL3^0
  *   out[1] = d4_3100: d^4F / dl2^3 dL2^1 dl3^0 dL3^0
  *   out[2] = d4_3010: d^4F / dl2^3 dL2^0 dl3^1 dL3^0
@@ -255,8 +255,8 @@ void dm_derivatives4_n(long n, const double *L1_v, const double *L2_v, const dou
  * steps (24)-(30) for generic H3, H4 (derive/core/quartic_normal_form.py).  Valid without resonance of
  * order <= 4 (alpha1, alpha2 != 0, alpha1 != +-2 alpha2, +-3 alpha2, +-alpha2, alpha2 != +-3 alpha1 ...).
  *
- *   alpha1: signed frequency of mode 1 [1/s]
- *   alpha2: signed frequency of mode 2 [1/s]
+ *   alpha1: signed frequency of mode 1 [1/s]; domain: alpha1 != 0
+ *   alpha2: signed frequency of mode 2 [1/s]; domain: alpha2 != 0
  *   h3: coefficients of q1^a1 p1^b1 q2^a2 p2^b2, a1+b1+a2+b2 = 3, in the order of the components (q, p dimensionless: the unit of H, that of alpha1) [1/s]
  *     h3[i], i = 0..19: h3_3000, h3_2100, h3_2010, h3_2001, h3_1200, h3_1110, h3_1101, h3_1020, h3_1011, h3_1002, h3_0300, h3_0210, h3_0201, h3_0120, h3_0111, h3_0102, h3_0030, h3_0021, h3_0012, h3_0003
  *   h4: coefficients of the degree-4 monomials, same convention [1/s]

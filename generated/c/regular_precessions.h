@@ -29,7 +29,7 @@ extern "C" {
  * (derive/regular_precessions/symbols.py), packed by exponent tuples (a1, b1, a2, b2) in this
  * order: 2000, 1100, 1010, 1001, 0200, 0110, 0101, 0020, 0011, 0002, 3000, 2100, 2010, 2001, 1200, 1110, 1101, 1020, 1011, 1002, 0300, 0210, 0201, 0120, 0111, 0102, 0030, 0021, 0012, 0003, 4000, 3100, 3010, 3001, 2200, 2110, 2101, 2020, 2011, 2002, 1300, 1210, 1201, 1120, 1111, 1102, 1030, 1021, 1012, 1003, 0400, 0310, 0301, 0220, 0211, 0202, 0130, 0121, 0112, 0103, 0040, 0031, 0022, 0013, 0004.
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
  *   beta: r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the cylindrical precession; beta = 1: at rest in the orbital frame) [-]
  *   out[0] = t2000: coefficient of q1^2 p1^0 q2^0 p2^0
  *   out[1] = t1100: coefficient of q1^1 p1^1 q2^0 p2^0
@@ -109,7 +109,7 @@ void rp_cylindrical_taylor_n(long n, const double *alpha_v, const double *beta_v
  * normal form's beta11, beta12, beta22, D0 (Kovalev-Savchenko: D0 != 0 without resonance of
  * order <= 4).  NaN where the linear part is not elliptic (the caller classifies).
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
  *   beta: r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the cylindrical precession; beta = 1: at rest in the orbital frame) [-]
  *   out[0] = b: b of lambda^4 + b lambda^2 + c
  *   out[1] = c: c = det P
@@ -137,8 +137,8 @@ void rp_cylindrical_normal_form_n(long n, const double *alpha_v, const double *b
  * (derive/regular_precessions/symbols.py), packed by exponent tuples (a1, b1, a2, b2) in this
  * order: 2000, 1100, 1010, 1001, 0200, 0110, 0101, 0020, 0011, 0002, 3000, 2100, 2010, 2001, 1200, 1110, 1101, 1020, 1011, 1002, 0300, 0210, 0201, 0120, 0111, 0102, 0030, 0021, 0012, 0003, 4000, 3100, 3010, 3001, 2200, 2110, 2101, 2020, 2011, 2002, 1300, 1210, 1201, 1120, 1111, 1102, 1030, 1021, 1012, 1003, 0400, 0310, 0301, 0220, 0211, 0202, 0130, 0121, 0112, 0103, 0040, 0031, 0022, 0013, 0004.
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
- *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+ *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
  *   out[0] = t2000: coefficient of q1^2 p1^0 q2^0 p2^0
  *   out[1] = t1100: coefficient of q1^1 p1^1 q2^0 p2^0
  *   out[2] = t1010: coefficient of q1^1 p1^0 q2^1 p2^0
@@ -213,8 +213,8 @@ void rp_conical_taylor_n(long n, const double *alpha_v, const double *theta0_v, 
 /*
  * rp_conical_beta: beta = r0/omega0 on the conical precession of angle theta0 (families.beta_of: c0/alpha, c0 = cos theta0).
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
- *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+ *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
  * Returns beta: beta [-]
  * Implements: rp:conical-existence.  Operation count (after CSE): 2.
  */
@@ -229,8 +229,8 @@ void rp_conical_beta_n(long n, const double *alpha_v, const double *theta0_v, do
  * normal form's beta11, beta12, beta22, D0 (Kovalev-Savchenko: D0 != 0 without resonance of
  * order <= 4).  NaN where the linear part is not elliptic (the caller classifies).
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
- *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+ *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
  *   out[0] = b: b of lambda^4 + b lambda^2 + c
  *   out[1] = c: c = det P
  *   out[2] = m1: leading principal minor 1 of the Hessian P
@@ -257,8 +257,8 @@ void rp_conical_normal_form_n(long n, const double *alpha_v, const double *theta
  * (derive/regular_precessions/symbols.py), packed by exponent tuples (a1, b1, a2, b2) in this
  * order: 2000, 1100, 1010, 1001, 0200, 0110, 0101, 0020, 0011, 0002, 3000, 2100, 2010, 2001, 1200, 1110, 1101, 1020, 1011, 1002, 0300, 0210, 0201, 0120, 0111, 0102, 0030, 0021, 0012, 0003, 4000, 3100, 3010, 3001, 2200, 2110, 2101, 2020, 2011, 2002, 1300, 1210, 1201, 1120, 1111, 1102, 1030, 1021, 1012, 1003, 0400, 0310, 0301, 0220, 0211, 0202, 0130, 0121, 0112, 0103, 0040, 0031, 0022, 0013, 0004.
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
- *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+ *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
  *   out[0] = t2000: coefficient of q1^2 p1^0 q2^0 p2^0
  *   out[1] = t1100: coefficient of q1^1 p1^1 q2^0 p2^0
  *   out[2] = t1010: coefficient of q1^1 p1^0 q2^1 p2^0
@@ -333,8 +333,8 @@ void rp_hyperboloidal_taylor_n(long n, const double *alpha_v, const double *thet
 /*
  * rp_hyperboloidal_beta: beta = r0/omega0 on the hyperboloidal precession of angle theta0 (families.beta_of: c0*(4 - 3*alpha)/alpha, c0 = cos theta0).
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
- *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+ *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
  * Returns beta: beta [-]
  * Implements: rp:hyperboloidal-existence.  Operation count (after CSE): 6.
  */
@@ -349,8 +349,8 @@ void rp_hyperboloidal_beta_n(long n, const double *alpha_v, const double *theta0
  * normal form's beta11, beta12, beta22, D0 (Kovalev-Savchenko: D0 != 0 without resonance of
  * order <= 4).  NaN where the linear part is not elliptic (the caller classifies).
  *
- *   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
- *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+ *   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+ *   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
  *   out[0] = b: b of lambda^4 + b lambda^2 + c
  *   out[1] = c: c = det P
  *   out[2] = m1: leading principal minor 1 of the Hessian P

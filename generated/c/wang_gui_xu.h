@@ -26,13 +26,13 @@ extern "C" {
 /*
  * wgx_omega_e_squared: Omega_e^2 at the relative equilibrium (21) with R_e along body axis i, Eq. (17).
  *
- *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
- *   Re: orbit radius of the relative equilibrium [m]
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+ *   Re: orbit radius of the relative equilibrium [m]; domain: Re > 0
  *   eps: J2 * a_E^2 [m^2] (either sign)
- *   m: mass of the rigid body [kg]
- *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
- *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
- *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   m: mass of the rigid body [kg]; domain: m > 0
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
  * Returns Omega_e_squared: Omega_e^2 [s^-2]
  * Implements: wgx:eq17.  Operation count (after CSE): 17.
  */
@@ -46,14 +46,14 @@ void wgx_omega_e_squared_n(long n, const double *mu_v, const double *Re_v, const
  * coefficients are m^2 Izz and m Ixx Iyy.  REFERENCE KERNEL: on the equilibrium
  * manifold its terms cancel catastrophically; use equilibrium_char_coeffs.
  *
- *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
- *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
- *   Re: orbit radius of the relative equilibrium [m]
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+ *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]; domain: Omega > 0
+ *   Re: orbit radius of the relative equilibrium [m]; domain: Re > 0
  *   eps: J2 * a_E^2 [m^2] (either sign)
- *   m: mass of the rigid body [kg]
- *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
- *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
- *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   m: mass of the rigid body [kg]; domain: m > 0
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
  *   out[0] = A2: A2 of (38) [kg^4 m^2 s^-2]
  *   out[1] = A0: A0 of (38) [kg^4 m^2 s^-4]
  *   out[2] = B4: B4 of (38) [kg^3 m^4 s^-2]
@@ -71,13 +71,13 @@ void wgx_char_coeffs_n(long n, const double *mu_v, const double *Omega_v, const 
  * (of A2, B4, B2) are evaluated in double-double arithmetic, the rest in double:
  * accurate to a few units of 1e-16 relative (tests/wang_gui_xu/test_accuracy.py).
  *
- *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
- *   Re: orbit radius of the relative equilibrium [m]
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+ *   Re: orbit radius of the relative equilibrium [m]; domain: Re > 0
  *   eps: J2 * a_E^2 [m^2] (either sign)
- *   m: mass of the rigid body [kg]
- *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
- *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
- *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   m: mass of the rigid body [kg]; domain: m > 0
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
  *   out[0] = A2: A2 of (38) [kg^4 m^2 s^-2]
  *   out[1] = A0: A0 of (38) [kg^4 m^2 s^-4]
  *   out[2] = B4: B4 of (38) [kg^3 m^4 s^-2]
@@ -94,13 +94,13 @@ void wgx_equilibrium_char_coeffs_n(long n, const double *mu_v, const double *Re_
  * all roots s^2 of both factors of (38) real and negative.  Assumes m, Ixx, Iyy,
  * Izz > 0 (positive denominators are cleared from the sign tests).
  *
- *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
- *   Re: orbit radius of the relative equilibrium [m]
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+ *   Re: orbit radius of the relative equilibrium [m]; domain: Re > 0
  *   eps: J2 * a_E^2 [m^2] (either sign)
- *   m: mass of the rigid body [kg]
- *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
- *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
- *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   m: mass of the rigid body [kg]; domain: m > 0
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
  * Returns 1 if the predicate holds, else 0.
  * Implements: wgx:eq39, wgx:eq40, wgx:eq17.  Operation count (after CSE): 254.
  */
@@ -114,10 +114,10 @@ void wgx_linearly_stable_n(long n, const double *mu_v, const double *Re_v, const
  * wgx_stable_from_coeffs: Criterion (39)-(40) evaluated on given coefficients A2..B0 (e.g. from char_coeffs).
  * Assumes m, Ixx, Iyy, Izz > 0 (the leading coefficients m^2 Izz, m Ixx Iyy > 0).
  *
- *   m: mass of the rigid body [kg]
- *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
- *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
- *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   m: mass of the rigid body [kg]; domain: m > 0
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
  *   A2: coefficient A2 of (38) [kg^4 m^2 s^-2]
  *   A0: coefficient A0 of (38) [kg^4 m^2 s^-4]
  *   B4: coefficient B4 of (38) [kg^3 m^4 s^-2]
@@ -134,8 +134,8 @@ void wgx_stable_from_coeffs_n(long n, const double *m_v, const double *Ixx_v, co
  * wgx_classical_stable: Classical linear attitude stability region (corrected Eq. 45): small-body, J2 = 0
  * limit of (38); union of the Lagrange and DeBra-Delp regions.
  *
- *   sigma_x: (Izz - Iyy)/Ixx, Eq. (42) [-]
- *   sigma_y: (Izz - Ixx)/Iyy, Eq. (42) [-]
+ *   sigma_x: (Izz - Iyy)/Ixx, Eq. (42) [-]; domain: -1 < sigma_x < 1
+ *   sigma_y: (Izz - Ixx)/Iyy, Eq. (42) [-]; domain: -1 < sigma_y < 1
  * Returns 1 if the predicate holds, else 0.
  * Implements: wgx:eq45.  Operation count (after CSE): 24.
  */
@@ -146,8 +146,8 @@ void wgx_classical_stable_n(long n, const double *sigma_x_v, const double *sigma
 /*
  * wgx_lagrange_region: Lagrange region I: classical region with sigma_x > 0.
  *
- *   sigma_x: (Izz - Iyy)/Ixx, Eq. (42) [-]
- *   sigma_y: (Izz - Ixx)/Iyy, Eq. (42) [-]
+ *   sigma_x: (Izz - Iyy)/Ixx, Eq. (42) [-]; domain: -1 < sigma_x < 1
+ *   sigma_y: (Izz - Ixx)/Iyy, Eq. (42) [-]; domain: -1 < sigma_y < 1
  * Returns 1 if the predicate holds, else 0.
  * Implements: wgx:eq45.  Operation count (after CSE): 25.
  */
@@ -158,8 +158,8 @@ void wgx_lagrange_region_n(long n, const double *sigma_x_v, const double *sigma_
 /*
  * wgx_debra_delp_region: DeBra-Delp region II: classical region with sigma_x < 0.
  *
- *   sigma_x: (Izz - Iyy)/Ixx, Eq. (42) [-]
- *   sigma_y: (Izz - Ixx)/Iyy, Eq. (42) [-]
+ *   sigma_x: (Izz - Iyy)/Ixx, Eq. (42) [-]; domain: -1 < sigma_x < 1
+ *   sigma_y: (Izz - Ixx)/Iyy, Eq. (42) [-]; domain: -1 < sigma_y < 1
  * Returns 1 if the predicate holds, else 0.
  * Implements: wgx:eq45.  Operation count (after CSE): 25.
  */
@@ -171,14 +171,14 @@ void wgx_debra_delp_region_n(long n, const double *sigma_x_v, const double *sigm
  * wgx_system_matrix: Linear system matrix D(z_e) = B(z_e) Hess F(z_e), Eq. (35), Omega free; state order
  * z = (Pi, gamma, R, P) of Eq. (9).  For eigenvalue cross-checks and benchmarks.
  *
- *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
- *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
- *   Re: orbit radius of the relative equilibrium [m]
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+ *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]; domain: Omega > 0
+ *   Re: orbit radius of the relative equilibrium [m]; domain: Re > 0
  *   eps: J2 * a_E^2 [m^2] (either sign)
- *   m: mass of the rigid body [kg]
- *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
- *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
- *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   m: mass of the rigid body [kg]; domain: m > 0
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
  *   out[144]: D(z_e), row-major 12x12
  * Implements: wgx:eq35.  Operation count (after CSE): 72.
  */
@@ -190,14 +190,14 @@ void wgx_system_matrix_n(long n, const double *mu_v, const double *Omega_v, cons
  * wgx_linearisation_matrix: Jacobian of the equations of motion (16), d(B grad H)/dz at z_e, Omega free.
  * Equals system_matrix on the equilibrium manifold (Omega^2 = Omega_e^2).
  *
- *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]
- *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
- *   Re: orbit radius of the relative equilibrium [m]
+ *   mu: G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+ *   Omega: orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]; domain: Omega > 0
+ *   Re: orbit radius of the relative equilibrium [m]; domain: Re > 0
  *   eps: J2 * a_E^2 [m^2] (either sign)
- *   m: mass of the rigid body [kg]
- *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]
- *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]
- *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+ *   m: mass of the rigid body [kg]; domain: m > 0
+ *   Ixx: principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+ *   Iyy: principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+ *   Izz: principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
  *   out[144]: d(zdot)/dz at z_e, row-major 12x12
  * Implements: wgx:eq16.  Operation count (after CSE): 83.
  */

@@ -248,9 +248,9 @@ contains
   ! nondimensional: u = U/(mu n^2 a^2) = (1/r)[1 + sum_(n=3..6) (eps/r)^n Theta_n(psi)],
   ! with G m0 m = mu n^2 a^3 (harmonics.py).
   !
-  !   r: rho/a [-]
+  !   r: rho/a [-]; domain: r > 0
   !   psi: angle from the radius vector to the body axis xi [rad]
-  !   eps: R/a [-]
+  !   eps: R/a [-]; domain: 0 < eps < 1
   !   coeffs: paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
   !     coeffs(i), i = 1..22: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1,
   !       S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0
@@ -445,11 +445,11 @@ contains
   ! sufficient stability condition (20), nondimensional: A11/(mu n^2), A12/(mu n^2 a),
   ! A22/(mu n^2 a^2) (derived, with the corrected A11 of the erratum on Eq. 21).
   !
-  !   r: rho/a [-]
+  !   r: rho/a [-]; domain: r > 0
   !   p: P_psi/(I n) [-]
   !   psi: angle psi [rad]
-  !   eps: R/a [-]
-  !   beta: c m / mu [-]
+  !   eps: R/a [-]; domain: 0 < eps < 1
+  !   beta: c m / mu [-]; domain: beta > 0
   !   coeffs: paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
   !     coeffs(i), i = 1..22: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1,
   !       S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0
@@ -596,11 +596,11 @@ contains
 
   ! be_stationary_stable: Sufficient stability condition (20): A11 > 0 and A11 A22 - A12^2 > 0.
   !
-  !   r: rho/a [-]
+  !   r: rho/a [-]; domain: r > 0
   !   p: P_psi/(I n) [-]
   !   psi: angle psi [rad]
-  !   eps: R/a [-]
-  !   beta: c m / mu [-]
+  !   eps: R/a [-]; domain: 0 < eps < 1
+  !   beta: c m / mu [-]; domain: beta > 0
   !   coeffs: paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
   !     coeffs(i), i = 1..22: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1,
   !       S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0
@@ -798,7 +798,7 @@ contains
   ! unrestricted.py (order N = 3; harmonics 3..6).
   !
   !   psi0: zero-order angle, a root of h0(psi0) = 0 [rad]
-  !   beta: beta = c m / mu = I/(mu R^2) [-]
+  !   beta: beta = c m / mu = I/(mu R^2) [-]; domain: beta > 0
   !   coeffs: paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
   !     coeffs(i), i = 1..22: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1,
   !       S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0

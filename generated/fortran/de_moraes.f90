@@ -52,22 +52,22 @@ contains
   ! R1, R3 frame rotations; cos J2 = L1/L2, cos II2 = L3/L2; sign of (A.1): U is the
   ! potential energy (F = T + U); these reproduce the legible lines of (A.11).
   !
-  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-  !   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+  !   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
   !   l1_: Andoyer l1 [rad]
   !   l2_: Andoyer l2 [rad]
   !   l3_: Andoyer l3 [rad]
   !   l: mean anomaly [rad]
   !   g: argument of perigee [rad]
   !   h: longitude of the ascending node [rad]
-  !   a: semi-major axis [m]
-  !   e: eccentricity [-]
+  !   a: semi-major axis [m]; domain: a > 0
+  !   e: eccentricity [-]; domain: 0 <= e < 1
   !   i: orbital inclination [rad]
-  !   A_: principal moment about body x [kg m^2]
-  !   B: principal moment about body y [kg m^2]
-  !   C: principal moment about body z [kg m^2]
-  !   mu: G M_Earth [m^3/s^2]
+  !   A_: principal moment about body x [kg m^2]; domain: A > 0
+  !   B: principal moment about body y [kg m^2]; domain: B > 0
+  !   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+  !   mu: G M_Earth [m^3/s^2]; domain: mu > 0
   ! Returns F1: F1 [kg m^2/s^2]
   ! Implements: dm:A.1, dm:eq3, dm:A.11.  Operation count (after CSE): 301.
   ! Fortran names (case-insensitive): l1_ = l1, l2_ = l2, l3_ = l3, A_ = A.
@@ -203,22 +203,22 @@ contains
   ! dm_hamiltonian: Attitude Hamiltonian F = T_r (A.7) + F1 (A.11, derived) [kg m^2/s^2]; the Kepler energy
   ! -mu M/(2a) of (A.8) (constant on the fixed orbit) is omitted.
   !
-  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-  !   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+  !   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
   !   l1_: Andoyer l1 [rad]
   !   l2_: Andoyer l2 [rad]
   !   l3_: Andoyer l3 [rad]
   !   l: mean anomaly [rad]
   !   g: argument of perigee [rad]
   !   h: longitude of the ascending node [rad]
-  !   a: semi-major axis [m]
-  !   e: eccentricity [-]
+  !   a: semi-major axis [m]; domain: a > 0
+  !   e: eccentricity [-]; domain: 0 <= e < 1
   !   i: orbital inclination [rad]
-  !   A_: principal moment about body x [kg m^2]
-  !   B: principal moment about body y [kg m^2]
-  !   C: principal moment about body z [kg m^2]
-  !   mu: G M_Earth [m^3/s^2]
+  !   A_: principal moment about body x [kg m^2]; domain: A > 0
+  !   B: principal moment about body y [kg m^2]; domain: B > 0
+  !   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+  !   mu: G M_Earth [m^3/s^2]; domain: mu > 0
   ! Returns F: F [kg m^2/s^2]
   ! Implements: dm:A.7, dm:A.10.  Operation count (after CSE): 349.
   ! Fortran names (case-insensitive): l1_ = l1, l2_ = l2, l3_ = l3, A_ = A.
@@ -355,22 +355,22 @@ contains
 
   ! dm_equations_of_motion: Hamilton's equations (4) for F = T_r + F1: the time derivatives of (l1, L1, l2, L2, l3, L3).
   !
-  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-  !   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+  !   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
   !   l1_: Andoyer l1 [rad]
   !   l2_: Andoyer l2 [rad]
   !   l3_: Andoyer l3 [rad]
   !   l: mean anomaly [rad]
   !   g: argument of perigee [rad]
   !   h: longitude of the ascending node [rad]
-  !   a: semi-major axis [m]
-  !   e: eccentricity [-]
+  !   a: semi-major axis [m]; domain: a > 0
+  !   e: eccentricity [-]; domain: 0 <= e < 1
   !   i: orbital inclination [rad]
-  !   A_: principal moment about body x [kg m^2]
-  !   B: principal moment about body y [kg m^2]
-  !   C: principal moment about body z [kg m^2]
-  !   mu: G M_Earth [m^3/s^2]
+  !   A_: principal moment about body x [kg m^2]; domain: A > 0
+  !   B: principal moment about body y [kg m^2]; domain: B > 0
+  !   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+  !   mu: G M_Earth [m^3/s^2]; domain: mu > 0
   !   out(1) = dl1dt: dl1/dt = dF/dL1 [rad/s]
   !   out(2) = dL1dt: dL1/dt = -dF/dl1 [kg m^2/s^2]
   !   out(3) = dl2dt: dl2/dt = dF/dL2 [rad/s]
@@ -683,22 +683,22 @@ contains
 
   ! dm_hessian: Hessian P (9) of F in w = (l2, L2, l3, L3), row-major 4x4 (L1 and the orbit are parameters).
   !
-  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-  !   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+  !   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
   !   l1_: Andoyer l1 [rad]
   !   l2_: Andoyer l2 [rad]
   !   l3_: Andoyer l3 [rad]
   !   l: mean anomaly [rad]
   !   g: argument of perigee [rad]
   !   h: longitude of the ascending node [rad]
-  !   a: semi-major axis [m]
-  !   e: eccentricity [-]
+  !   a: semi-major axis [m]; domain: a > 0
+  !   e: eccentricity [-]; domain: 0 <= e < 1
   !   i: orbital inclination [rad]
-  !   A_: principal moment about body x [kg m^2]
-  !   B: principal moment about body y [kg m^2]
-  !   C: principal moment about body z [kg m^2]
-  !   mu: G M_Earth [m^3/s^2]
+  !   A_: principal moment about body x [kg m^2]; domain: A > 0
+  !   B: principal moment about body y [kg m^2]; domain: B > 0
+  !   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+  !   mu: G M_Earth [m^3/s^2]; domain: mu > 0
   !   out(16): d2F/dl2 dl2, row-major 4x4: entry (r, c) in out(4*(r - 1) + c)
   ! Implements: dm:eq9.  Operation count (after CSE): 2750.
   ! Fortran names (case-insensitive): l1_ = l1, l2_ = l2, l3_ = l3, A_ = A.
@@ -1243,22 +1243,22 @@ contains
   !   0210, 0201, 0120, 0111, 0102, 0030, 0021, 0012, 0003.
   ! The Taylor coefficient of l2^a1 L2^b1 l3^a2 L3^b2 is the derivative / (a1! b1! a2! b2!).
   !
-  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-  !   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+  !   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
   !   l1_: Andoyer l1 [rad]
   !   l2_: Andoyer l2 [rad]
   !   l3_: Andoyer l3 [rad]
   !   l: mean anomaly [rad]
   !   g: argument of perigee [rad]
   !   h: longitude of the ascending node [rad]
-  !   a: semi-major axis [m]
-  !   e: eccentricity [-]
+  !   a: semi-major axis [m]; domain: a > 0
+  !   e: eccentricity [-]; domain: 0 <= e < 1
   !   i: orbital inclination [rad]
-  !   A_: principal moment about body x [kg m^2]
-  !   B: principal moment about body y [kg m^2]
-  !   C: principal moment about body z [kg m^2]
-  !   mu: G M_Earth [m^3/s^2]
+  !   A_: principal moment about body x [kg m^2]; domain: A > 0
+  !   B: principal moment about body y [kg m^2]; domain: B > 0
+  !   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+  !   mu: G M_Earth [m^3/s^2]; domain: mu > 0
   !   out(1) = d3_3000: d^3F / dl2^3 dL2^0 dl3^0 dL3^0
   !   out(2) = d3_2100: d^3F / dl2^2 dL2^1 dl3^0 dL3^0
   !   out(3) = d3_2010: d^3F / dl2^2 dL2^0 dl3^1 dL3^0
@@ -2327,22 +2327,22 @@ contains
   !   0022, 0013, 0004.
   ! The Taylor coefficient of l2^a1 L2^b1 l3^a2 L3^b2 is the derivative / (a1! b1! a2! b2!).
   !
-  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-  !   L2: Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+  !   L1: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+  !   L2: Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+  !   L3: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
   !   l1_: Andoyer l1 [rad]
   !   l2_: Andoyer l2 [rad]
   !   l3_: Andoyer l3 [rad]
   !   l: mean anomaly [rad]
   !   g: argument of perigee [rad]
   !   h: longitude of the ascending node [rad]
-  !   a: semi-major axis [m]
-  !   e: eccentricity [-]
+  !   a: semi-major axis [m]; domain: a > 0
+  !   e: eccentricity [-]; domain: 0 <= e < 1
   !   i: orbital inclination [rad]
-  !   A_: principal moment about body x [kg m^2]
-  !   B: principal moment about body y [kg m^2]
-  !   C: principal moment about body z [kg m^2]
-  !   mu: G M_Earth [m^3/s^2]
+  !   A_: principal moment about body x [kg m^2]; domain: A > 0
+  !   B: principal moment about body y [kg m^2]; domain: B > 0
+  !   C: principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+  !   mu: G M_Earth [m^3/s^2]; domain: mu > 0
   !   out(1) = d4_4000: d^4F / dl2^4 dL2^0 dl3^0 dL3^0
   !   out(2) = d4_3100: d^4F / dl2^3 dL2^1 dl3^0 dL3^0
   !   out(3) = d4_3010: d^4F / dl2^3 dL2^0 dl3^1 dL3^0
@@ -4374,8 +4374,8 @@ contains
   ! steps (24)-(30) for generic H3, H4 (derive/core/quartic_normal_form.py).  Valid without resonance of
   ! order <= 4 (alpha1, alpha2 != 0, alpha1 != +-2 alpha2, +-3 alpha2, +-alpha2, alpha2 != +-3 alpha1 ...).
   !
-  !   alpha1: signed frequency of mode 1 [1/s]
-  !   alpha2: signed frequency of mode 2 [1/s]
+  !   alpha1: signed frequency of mode 1 [1/s]; domain: alpha1 != 0
+  !   alpha2: signed frequency of mode 2 [1/s]; domain: alpha2 != 0
   !   h3: coefficients of q1^a1 p1^b1 q2^a2 p2^b2, a1+b1+a2+b2 = 3, in the order of the components (q, p dimensionless: the unit of
   !     H, that of alpha1) [1/s]
   !     h3(i), i = 1..20: h3_3000, h3_2100, h3_2010, h3_2001, h3_1200, h3_1110, h3_1101, h3_1020, h3_1011, h3_1002, h3_0300,

@@ -53,7 +53,7 @@ contains
   !   1210, 1201, 1120, 1111, 1102, 1030, 1021, 1012, 1003, 0400, 0310, 0301, 0220, 0211, 0202, 0130, 0121, 0112, 0103, 0040, 0031,
   !   0022, 0013, 0004.
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
   !   beta: r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the
   !     cylindrical precession; beta = 1: at rest in the orbital frame) [-]
   !   out(1) = t2000: coefficient of q1^2 p1^0 q2^0 p2^0
@@ -216,7 +216,7 @@ contains
   ! normal form's beta11, beta12, beta22, D0 (Kovalev-Savchenko: D0 != 0 without resonance of
   ! order <= 4).  NaN where the linear part is not elliptic (the caller classifies).
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
   !   beta: r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the
   !     cylindrical precession; beta = 1: at rest in the orbital frame) [-]
   !   out(1) = b: b of lambda^4 + b lambda^2 + c
@@ -500,8 +500,8 @@ contains
   !   1210, 1201, 1120, 1111, 1102, 1030, 1021, 1012, 1003, 0400, 0310, 0301, 0220, 0211, 0202, 0130, 0121, 0112, 0103, 0040, 0031,
   !   0022, 0013, 0004.
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
   !   out(1) = t2000: coefficient of q1^2 p1^0 q2^0 p2^0
   !   out(2) = t1100: coefficient of q1^1 p1^1 q2^0 p2^0
   !   out(3) = t1010: coefficient of q1^1 p1^0 q2^1 p2^0
@@ -660,8 +660,8 @@ contains
 
   ! rp_conical_beta: beta = r0/omega0 on the conical precession of angle theta0 (families.beta_of: c0/alpha, c0 = cos theta0).
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
   ! Returns beta: beta [-]
   ! Implements: rp:conical-existence.  Operation count (after CSE): 2.
   ! Scalar form: pure elemental function.  Batch form rp_conical_beta_n(n, ..., out): every argument an array of n points; out(n).
@@ -692,8 +692,8 @@ contains
   ! normal form's beta11, beta12, beta22, D0 (Kovalev-Savchenko: D0 != 0 without resonance of
   ! order <= 4).  NaN where the linear part is not elliptic (the caller classifies).
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
   !   out(1) = b: b of lambda^4 + b lambda^2 + c
   !   out(2) = c: c = det P
   !   out(3) = m1: leading principal minor 1 of the Hessian P
@@ -1162,8 +1162,8 @@ contains
   !   1210, 1201, 1120, 1111, 1102, 1030, 1021, 1012, 1003, 0400, 0310, 0301, 0220, 0211, 0202, 0130, 0121, 0112, 0103, 0040, 0031,
   !   0022, 0013, 0004.
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
   !   out(1) = t2000: coefficient of q1^2 p1^0 q2^0 p2^0
   !   out(2) = t1100: coefficient of q1^1 p1^1 q2^0 p2^0
   !   out(3) = t1010: coefficient of q1^1 p1^0 q2^1 p2^0
@@ -1329,8 +1329,8 @@ contains
   ! rp_hyperboloidal_beta: beta = r0/omega0 on the hyperboloidal precession of angle theta0 (families.beta_of: c0*(4 -
   !   3*alpha)/alpha, c0 = cos theta0).
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
   ! Returns beta: beta [-]
   ! Implements: rp:hyperboloidal-existence.  Operation count (after CSE): 6.
   ! Scalar form: pure elemental function.  Batch form rp_hyperboloidal_beta_n(n, ..., out): every argument an array of n points;
@@ -1362,8 +1362,8 @@ contains
   ! normal form's beta11, beta12, beta22, D0 (Kovalev-Savchenko: D0 != 0 without resonance of
   ! order <= 4).  NaN where the linear part is not elliptic (the caller classifies).
   !
-  !   alpha: C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]
+  !   alpha: C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+  !   theta0: precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
   !   out(1) = b: b of lambda^4 + b lambda^2 + c
   !   out(2) = c: c = det P
   !   out(3) = m1: leading principal minor 1 of the Hessian P

@@ -328,9 +328,9 @@ def force_function(r, psi, eps, coeffs):
 
     Parameters
     ----------
-    r : rho/a [-]
+    r : rho/a [-]; domain: r > 0
     psi : angle from the radius vector to the body axis xi [rad]
-    eps : R/a [-]
+    eps : R/a [-]; domain: 0 < eps < 1
     coeffs : paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
         array of shape (..., 22), last axis: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1, S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0
 
@@ -634,11 +634,11 @@ def stability_form(r, p, psi, eps, beta, coeffs):
 
     Parameters
     ----------
-    r : rho/a [-]
+    r : rho/a [-]; domain: r > 0
     p : P_psi/(I n) [-]
     psi : angle psi [rad]
-    eps : R/a [-]
-    beta : c m / mu [-]
+    eps : R/a [-]; domain: 0 < eps < 1
+    beta : c m / mu [-]; domain: beta > 0
     coeffs : paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
         array of shape (..., 22), last axis: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1, S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0
 
@@ -843,11 +843,11 @@ def stationary_stable(r, p, psi, eps, beta, coeffs):
 
     Parameters
     ----------
-    r : rho/a [-]
+    r : rho/a [-]; domain: r > 0
     p : P_psi/(I n) [-]
     psi : angle psi [rad]
-    eps : R/a [-]
-    beta : c m / mu [-]
+    eps : R/a [-]; domain: 0 < eps < 1
+    beta : c m / mu [-]; domain: beta > 0
     coeffs : paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
         array of shape (..., 22), last axis: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1, S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0
 
@@ -1146,7 +1146,7 @@ def series_coefficients_packed(psi0, beta, coeffs):
     Parameters
     ----------
     psi0 : zero-order angle, a root of h0(psi0) = 0 [rad]
-    beta : beta = c m / mu = I/(mu R^2) [-]
+    beta : beta = c m / mu = I/(mu R^2) [-]; domain: beta > 0
     coeffs : paper coefficients C_n_k, S_n_k, 3 <= n <= 6 (Eq. 2 convention) [-]
         array of shape (..., 22), last axis: C_3_3, S_3_3, C_3_1, S_3_1, C_4_4, S_4_4, C_4_2, S_4_2, C_4_0, C_5_5, S_5_5, C_5_3, S_5_3, C_5_1, S_5_1, C_6_6, S_6_6, C_6_4, S_6_4, C_6_2, S_6_2, C_6_0
 

@@ -100,22 +100,22 @@ def gravity_gradient_F1(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Parameters
     ----------
-    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-    L2 : Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+    L2 : Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
     l1 : Andoyer l1 [rad]
     l2 : Andoyer l2 [rad]
     l3 : Andoyer l3 [rad]
     l : mean anomaly [rad]
     g : argument of perigee [rad]
     h : longitude of the ascending node [rad]
-    a : semi-major axis [m]
-    e : eccentricity [-]
+    a : semi-major axis [m]; domain: a > 0
+    e : eccentricity [-]; domain: 0 <= e < 1
     i : orbital inclination [rad]
-    A : principal moment about body x [kg m^2]
-    B : principal moment about body y [kg m^2]
-    C : principal moment about body z [kg m^2]
-    mu : G M_Earth [m^3/s^2]
+    A : principal moment about body x [kg m^2]; domain: A > 0
+    B : principal moment about body y [kg m^2]; domain: B > 0
+    C : principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+    mu : G M_Earth [m^3/s^2]; domain: mu > 0
 
     Returns
     -------
@@ -327,22 +327,22 @@ def hamiltonian(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Parameters
     ----------
-    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-    L2 : Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+    L2 : Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
     l1 : Andoyer l1 [rad]
     l2 : Andoyer l2 [rad]
     l3 : Andoyer l3 [rad]
     l : mean anomaly [rad]
     g : argument of perigee [rad]
     h : longitude of the ascending node [rad]
-    a : semi-major axis [m]
-    e : eccentricity [-]
+    a : semi-major axis [m]; domain: a > 0
+    e : eccentricity [-]; domain: 0 <= e < 1
     i : orbital inclination [rad]
-    A : principal moment about body x [kg m^2]
-    B : principal moment about body y [kg m^2]
-    C : principal moment about body z [kg m^2]
-    mu : G M_Earth [m^3/s^2]
+    A : principal moment about body x [kg m^2]; domain: A > 0
+    B : principal moment about body y [kg m^2]; domain: B > 0
+    C : principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+    mu : G M_Earth [m^3/s^2]; domain: mu > 0
 
     Returns
     -------
@@ -553,22 +553,22 @@ def equations_of_motion(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Parameters
     ----------
-    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-    L2 : Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+    L2 : Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
     l1 : Andoyer l1 [rad]
     l2 : Andoyer l2 [rad]
     l3 : Andoyer l3 [rad]
     l : mean anomaly [rad]
     g : argument of perigee [rad]
     h : longitude of the ascending node [rad]
-    a : semi-major axis [m]
-    e : eccentricity [-]
+    a : semi-major axis [m]; domain: a > 0
+    e : eccentricity [-]; domain: 0 <= e < 1
     i : orbital inclination [rad]
-    A : principal moment about body x [kg m^2]
-    B : principal moment about body y [kg m^2]
-    C : principal moment about body z [kg m^2]
-    mu : G M_Earth [m^3/s^2]
+    A : principal moment about body x [kg m^2]; domain: A > 0
+    B : principal moment about body y [kg m^2]; domain: B > 0
+    C : principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+    mu : G M_Earth [m^3/s^2]; domain: mu > 0
 
     Returns
     -------
@@ -1116,22 +1116,22 @@ def hessian(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Parameters
     ----------
-    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-    L2 : Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+    L2 : Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
     l1 : Andoyer l1 [rad]
     l2 : Andoyer l2 [rad]
     l3 : Andoyer l3 [rad]
     l : mean anomaly [rad]
     g : argument of perigee [rad]
     h : longitude of the ascending node [rad]
-    a : semi-major axis [m]
-    e : eccentricity [-]
+    a : semi-major axis [m]; domain: a > 0
+    e : eccentricity [-]; domain: 0 <= e < 1
     i : orbital inclination [rad]
-    A : principal moment about body x [kg m^2]
-    B : principal moment about body y [kg m^2]
-    C : principal moment about body z [kg m^2]
-    mu : G M_Earth [m^3/s^2]
+    A : principal moment about body x [kg m^2]; domain: A > 0
+    B : principal moment about body y [kg m^2]; domain: B > 0
+    C : principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+    mu : G M_Earth [m^3/s^2]; domain: mu > 0
 
     Returns
     -------
@@ -2040,22 +2040,22 @@ def derivatives3(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Parameters
     ----------
-    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-    L2 : Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+    L2 : Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
     l1 : Andoyer l1 [rad]
     l2 : Andoyer l2 [rad]
     l3 : Andoyer l3 [rad]
     l : mean anomaly [rad]
     g : argument of perigee [rad]
     h : longitude of the ascending node [rad]
-    a : semi-major axis [m]
-    e : eccentricity [-]
+    a : semi-major axis [m]; domain: a > 0
+    e : eccentricity [-]; domain: 0 <= e < 1
     i : orbital inclination [rad]
-    A : principal moment about body x [kg m^2]
-    B : principal moment about body y [kg m^2]
-    C : principal moment about body z [kg m^2]
-    mu : G M_Earth [m^3/s^2]
+    A : principal moment about body x [kg m^2]; domain: A > 0
+    B : principal moment about body y [kg m^2]; domain: B > 0
+    C : principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+    mu : G M_Earth [m^3/s^2]; domain: mu > 0
 
     Returns
     -------
@@ -3807,22 +3807,22 @@ def derivatives4(L1, L2, L3, l1, l2, l3, l, g, h, a, e, i, A, B, C, mu):
 
     Parameters
     ----------
-    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]
-    L2 : Andoyer L2, modulus of the rotational angular momentum (> 0) [kg m^2/s]
-    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]
+    L1 : Andoyer L1 = L2 cos J2, angular momentum along the body z-axis [kg m^2/s]; domain: abs(L1) <= L2
+    L2 : Andoyer L2, modulus of the rotational angular momentum [kg m^2/s]; domain: L2 > 0
+    L3 : Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis [kg m^2/s]; domain: abs(L3) <= L2
     l1 : Andoyer l1 [rad]
     l2 : Andoyer l2 [rad]
     l3 : Andoyer l3 [rad]
     l : mean anomaly [rad]
     g : argument of perigee [rad]
     h : longitude of the ascending node [rad]
-    a : semi-major axis [m]
-    e : eccentricity [-]
+    a : semi-major axis [m]; domain: a > 0
+    e : eccentricity [-]; domain: 0 <= e < 1
     i : orbital inclination [rad]
-    A : principal moment about body x [kg m^2]
-    B : principal moment about body y [kg m^2]
-    C : principal moment about body z [kg m^2]
-    mu : G M_Earth [m^3/s^2]
+    A : principal moment about body x [kg m^2]; domain: A > 0
+    B : principal moment about body y [kg m^2]; domain: B > 0
+    C : principal moment about body z [kg m^2]; domain: C > 0, A < B + C, B < A + C, C < A + B
+    mu : G M_Earth [m^3/s^2]; domain: mu > 0
 
     Returns
     -------
@@ -6891,8 +6891,8 @@ def normal_form4(alpha1, alpha2, h3, h4):
 
     Parameters
     ----------
-    alpha1 : signed frequency of mode 1 [1/s]
-    alpha2 : signed frequency of mode 2 [1/s]
+    alpha1 : signed frequency of mode 1 [1/s]; domain: alpha1 != 0
+    alpha2 : signed frequency of mode 2 [1/s]; domain: alpha2 != 0
     h3 : coefficients of q1^a1 p1^b1 q2^a2 p2^b2, a1+b1+a2+b2 = 3, in the order of the components (q, p dimensionless: the unit of H, that of alpha1) [1/s]
         array of shape (..., 20), last axis: h3_3000, h3_2100, h3_2010, h3_2001, h3_1200, h3_1110, h3_1101, h3_1020, h3_1011, h3_1002, h3_0300, h3_0210, h3_0201, h3_0120, h3_0111, h3_0102, h3_0030, h3_0021, h3_0012, h3_0003
     h4 : coefficients of the degree-4 monomials, same convention [1/s]

@@ -97,7 +97,7 @@ def cylindrical_taylor(alpha, beta):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
     beta : r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the cylindrical precession; beta = 1: at rest in the orbital frame) [-]
 
     Returns
@@ -205,7 +205,7 @@ def cylindrical_normal_form(alpha, beta):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
     beta : r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the cylindrical precession; beta = 1: at rest in the orbital frame) [-]
 
     Returns
@@ -770,8 +770,8 @@ def conical_taylor(alpha, theta0):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
 
     Returns
     -------
@@ -878,8 +878,8 @@ def conical_beta(alpha, theta0):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
 
     Returns
     -------
@@ -917,8 +917,8 @@ def conical_normal_form(alpha, theta0):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
 
     Returns
     -------
@@ -1662,8 +1662,8 @@ def hyperboloidal_taylor(alpha, theta0):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
 
     Returns
     -------
@@ -1780,8 +1780,8 @@ def hyperboloidal_beta(alpha, theta0):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
 
     Returns
     -------
@@ -1819,8 +1819,8 @@ def hyperboloidal_normal_form(alpha, theta0):
 
     Parameters
     ----------
-    alpha : C/A, the axial over the equatorial moment of inertia (0 < alpha <= 2) [-]
-    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]
+    alpha : C/A, the axial over the equatorial moment of inertia [-]; domain: 0 < alpha <= 2
+    theta0 : precession angle between the symmetry axis and the orbit normal e_n [rad]; domain: 0 < theta0 < pi
 
     Returns
     -------

@@ -152,13 +152,13 @@ def omega_e_squared(mu, Re, eps, m, Ixx, Iyy, Izz):
 
     Parameters
     ----------
-    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
-    Re : orbit radius of the relative equilibrium [m]
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+    Re : orbit radius of the relative equilibrium [m]; domain: Re > 0
     eps : J2 * a_E^2 [m^2] (either sign)
-    m : mass of the rigid body [kg]
-    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
-    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
-    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+    m : mass of the rigid body [kg]; domain: m > 0
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
 
     Returns
     -------
@@ -204,14 +204,14 @@ def char_coeffs(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
 
     Parameters
     ----------
-    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
-    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
-    Re : orbit radius of the relative equilibrium [m]
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]; domain: Omega > 0
+    Re : orbit radius of the relative equilibrium [m]; domain: Re > 0
     eps : J2 * a_E^2 [m^2] (either sign)
-    m : mass of the rigid body [kg]
-    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
-    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
-    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+    m : mass of the rigid body [kg]; domain: m > 0
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
 
     Returns
     -------
@@ -421,13 +421,13 @@ def equilibrium_char_coeffs(mu, Re, eps, m, Ixx, Iyy, Izz):
 
     Parameters
     ----------
-    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
-    Re : orbit radius of the relative equilibrium [m]
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+    Re : orbit radius of the relative equilibrium [m]; domain: Re > 0
     eps : J2 * a_E^2 [m^2] (either sign)
-    m : mass of the rigid body [kg]
-    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
-    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
-    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+    m : mass of the rigid body [kg]; domain: m > 0
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
 
     Returns
     -------
@@ -947,13 +947,13 @@ def linearly_stable(mu, Re, eps, m, Ixx, Iyy, Izz):
 
     Parameters
     ----------
-    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
-    Re : orbit radius of the relative equilibrium [m]
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+    Re : orbit radius of the relative equilibrium [m]; domain: Re > 0
     eps : J2 * a_E^2 [m^2] (either sign)
-    m : mass of the rigid body [kg]
-    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
-    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
-    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+    m : mass of the rigid body [kg]; domain: m > 0
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
 
     Returns
     -------
@@ -1096,10 +1096,10 @@ def stable_from_coeffs(m, Ixx, Iyy, Izz, A2, A0, B4, B2, B0):
 
     Parameters
     ----------
-    m : mass of the rigid body [kg]
-    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
-    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
-    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+    m : mass of the rigid body [kg]; domain: m > 0
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
     A2 : coefficient A2 of (38) [kg^4 m^2 s^-2]
     A0 : coefficient A0 of (38) [kg^4 m^2 s^-4]
     B4 : coefficient B4 of (38) [kg^3 m^4 s^-2]
@@ -1146,8 +1146,8 @@ def classical_stable(sigma_x, sigma_y):
 
     Parameters
     ----------
-    sigma_x : (Izz - Iyy)/Ixx, Eq. (42) [-]
-    sigma_y : (Izz - Ixx)/Iyy, Eq. (42) [-]
+    sigma_x : (Izz - Iyy)/Ixx, Eq. (42) [-]; domain: -1 < sigma_x < 1
+    sigma_y : (Izz - Ixx)/Iyy, Eq. (42) [-]; domain: -1 < sigma_y < 1
 
     Returns
     -------
@@ -1183,8 +1183,8 @@ def lagrange_region(sigma_x, sigma_y):
 
     Parameters
     ----------
-    sigma_x : (Izz - Iyy)/Ixx, Eq. (42) [-]
-    sigma_y : (Izz - Ixx)/Iyy, Eq. (42) [-]
+    sigma_x : (Izz - Iyy)/Ixx, Eq. (42) [-]; domain: -1 < sigma_x < 1
+    sigma_y : (Izz - Ixx)/Iyy, Eq. (42) [-]; domain: -1 < sigma_y < 1
 
     Returns
     -------
@@ -1220,8 +1220,8 @@ def debra_delp_region(sigma_x, sigma_y):
 
     Parameters
     ----------
-    sigma_x : (Izz - Iyy)/Ixx, Eq. (42) [-]
-    sigma_y : (Izz - Ixx)/Iyy, Eq. (42) [-]
+    sigma_x : (Izz - Iyy)/Ixx, Eq. (42) [-]; domain: -1 < sigma_x < 1
+    sigma_y : (Izz - Ixx)/Iyy, Eq. (42) [-]; domain: -1 < sigma_y < 1
 
     Returns
     -------
@@ -1263,14 +1263,14 @@ def system_matrix(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
 
     Parameters
     ----------
-    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
-    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
-    Re : orbit radius of the relative equilibrium [m]
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]; domain: Omega > 0
+    Re : orbit radius of the relative equilibrium [m]; domain: Re > 0
     eps : J2 * a_E^2 [m^2] (either sign)
-    m : mass of the rigid body [kg]
-    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
-    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
-    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+    m : mass of the rigid body [kg]; domain: m > 0
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
 
     Returns
     -------
@@ -1359,14 +1359,14 @@ def linearisation_matrix(mu, Omega, Re, eps, m, Ixx, Iyy, Izz):
 
     Parameters
     ----------
-    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]
-    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]
-    Re : orbit radius of the relative equilibrium [m]
+    mu : G*M1, gravitational parameter of the planet [m^3 s^-2]; domain: mu > 0
+    Omega : orbital angular velocity Omega_e, free (not tied to Re by (17)) [s^-1]; domain: Omega > 0
+    Re : orbit radius of the relative equilibrium [m]; domain: Re > 0
     eps : J2 * a_E^2 [m^2] (either sign)
-    m : mass of the rigid body [kg]
-    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]
-    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]
-    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]
+    m : mass of the rigid body [kg]; domain: m > 0
+    Ixx : principal moment of inertia about body axis i (along R_e) [kg m^2]; domain: Ixx > 0
+    Iyy : principal moment of inertia about body axis j (along P_e) [kg m^2]; domain: Iyy > 0
+    Izz : principal moment of inertia about body axis k (spin axis, || e_3) [kg m^2]; domain: Izz > 0, Ixx < Iyy + Izz, Iyy < Ixx + Izz, Izz < Ixx + Iyy
 
     Returns
     -------

@@ -249,9 +249,9 @@ pub fn zero_order_fourier_n(C_3_1: &[f64], S_3_1: &[f64], C_3_3: &[f64], S_3_3: 
 ///
 /// # Arguments
 ///
-/// * `r`: rho/a \[-\]
+/// * `r`: rho/a \[-\]; domain: r \> 0
 /// * `psi`: angle from the radius vector to the body axis xi \[rad\]
-/// * `eps`: R/a \[-\]
+/// * `eps`: R/a \[-\]; domain: 0 \< eps \< 1
 /// * `coeffs`: paper coefficients C_n_k, S_n_k, 3 \<= n \<= 6 (Eq. 2 convention) \[-\]
 ///   (packed, 22 components: `coeffs[0]` = C_3_3, `coeffs[1]` = S_3_3, `coeffs[2]` = C_3_1, `coeffs[3]` = S_3_1, `coeffs[4]` = C_4_4, `coeffs[5]` = S_4_4, `coeffs[6]` = C_4_2, `coeffs[7]` = S_4_2, `coeffs[8]` = C_4_0, `coeffs[9]` = C_5_5, `coeffs[10]` = S_5_5, `coeffs[11]` = C_5_3, `coeffs[12]` = S_5_3, `coeffs[13]` = C_5_1, `coeffs[14]` = S_5_1, `coeffs[15]` = C_6_6, `coeffs[16]` = S_6_6, `coeffs[17]` = C_6_4, `coeffs[18]` = S_6_4, `coeffs[19]` = C_6_2, `coeffs[20]` = S_6_2, `coeffs[21]` = C_6_0)
 ///
@@ -425,11 +425,11 @@ pub fn force_function_n(r: &[f64], psi: &[f64], eps: &[f64], coeffs: &[f64], out
 ///
 /// # Arguments
 ///
-/// * `r`: rho/a \[-\]
+/// * `r`: rho/a \[-\]; domain: r \> 0
 /// * `p`: P_psi/(I n) \[-\]
 /// * `psi`: angle psi \[rad\]
-/// * `eps`: R/a \[-\]
-/// * `beta`: c m / mu \[-\]
+/// * `eps`: R/a \[-\]; domain: 0 \< eps \< 1
+/// * `beta`: c m / mu \[-\]; domain: beta \> 0
 /// * `coeffs`: paper coefficients C_n_k, S_n_k, 3 \<= n \<= 6 (Eq. 2 convention) \[-\]
 ///   (packed, 22 components: `coeffs[0]` = C_3_3, `coeffs[1]` = S_3_3, `coeffs[2]` = C_3_1, `coeffs[3]` = S_3_1, `coeffs[4]` = C_4_4, `coeffs[5]` = S_4_4, `coeffs[6]` = C_4_2, `coeffs[7]` = S_4_2, `coeffs[8]` = C_4_0, `coeffs[9]` = C_5_5, `coeffs[10]` = S_5_5, `coeffs[11]` = C_5_3, `coeffs[12]` = S_5_3, `coeffs[13]` = C_5_1, `coeffs[14]` = S_5_1, `coeffs[15]` = C_6_6, `coeffs[16]` = S_6_6, `coeffs[17]` = C_6_4, `coeffs[18]` = S_6_4, `coeffs[19]` = C_6_2, `coeffs[20]` = S_6_2, `coeffs[21]` = C_6_0)
 ///
@@ -551,11 +551,11 @@ pub fn stability_form_n(r: &[f64], p: &[f64], psi: &[f64], eps: &[f64], beta: &[
 ///
 /// # Arguments
 ///
-/// * `r`: rho/a \[-\]
+/// * `r`: rho/a \[-\]; domain: r \> 0
 /// * `p`: P_psi/(I n) \[-\]
 /// * `psi`: angle psi \[rad\]
-/// * `eps`: R/a \[-\]
-/// * `beta`: c m / mu \[-\]
+/// * `eps`: R/a \[-\]; domain: 0 \< eps \< 1
+/// * `beta`: c m / mu \[-\]; domain: beta \> 0
 /// * `coeffs`: paper coefficients C_n_k, S_n_k, 3 \<= n \<= 6 (Eq. 2 convention) \[-\]
 ///   (packed, 22 components: `coeffs[0]` = C_3_3, `coeffs[1]` = S_3_3, `coeffs[2]` = C_3_1, `coeffs[3]` = S_3_1, `coeffs[4]` = C_4_4, `coeffs[5]` = S_4_4, `coeffs[6]` = C_4_2, `coeffs[7]` = S_4_2, `coeffs[8]` = C_4_0, `coeffs[9]` = C_5_5, `coeffs[10]` = S_5_5, `coeffs[11]` = C_5_3, `coeffs[12]` = S_5_3, `coeffs[13]` = C_5_1, `coeffs[14]` = S_5_1, `coeffs[15]` = C_6_6, `coeffs[16]` = S_6_6, `coeffs[17]` = C_6_4, `coeffs[18]` = S_6_4, `coeffs[19]` = C_6_2, `coeffs[20]` = S_6_2, `coeffs[21]` = C_6_0)
 ///
@@ -719,7 +719,7 @@ pub fn stationary_stable_n(r: &[f64], p: &[f64], psi: &[f64], eps: &[f64], beta:
 /// # Arguments
 ///
 /// * `psi0`: zero-order angle, a root of h0(psi0) = 0 \[rad\]
-/// * `beta`: beta = c m / mu = I/(mu R^2) \[-\]
+/// * `beta`: beta = c m / mu = I/(mu R^2) \[-\]; domain: beta \> 0
 /// * `coeffs`: paper coefficients C_n_k, S_n_k, 3 \<= n \<= 6 (Eq. 2 convention) \[-\]
 ///   (packed, 22 components: `coeffs[0]` = C_3_3, `coeffs[1]` = S_3_3, `coeffs[2]` = C_3_1, `coeffs[3]` = S_3_1, `coeffs[4]` = C_4_4, `coeffs[5]` = S_4_4, `coeffs[6]` = C_4_2, `coeffs[7]` = S_4_2, `coeffs[8]` = C_4_0, `coeffs[9]` = C_5_5, `coeffs[10]` = S_5_5, `coeffs[11]` = C_5_3, `coeffs[12]` = S_5_3, `coeffs[13]` = C_5_1, `coeffs[14]` = S_5_1, `coeffs[15]` = C_6_6, `coeffs[16]` = S_6_6, `coeffs[17]` = C_6_4, `coeffs[18]` = S_6_4, `coeffs[19]` = C_6_2, `coeffs[20]` = S_6_2, `coeffs[21]` = C_6_0)
 ///

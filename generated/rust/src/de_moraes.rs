@@ -40,22 +40,22 @@ fn packed_point<const K: usize>(values: &[f64], i: usize) -> &[f64; K] {
 ///
 /// # Arguments
 ///
-/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]
-/// * `L2`: Andoyer L2, modulus of the rotational angular momentum (\> 0) \[kg m^2/s\]
-/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]
+/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]; domain: abs(L1) \<= L2
+/// * `L2`: Andoyer L2, modulus of the rotational angular momentum \[kg m^2/s\]; domain: L2 \> 0
+/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]; domain: abs(L3) \<= L2
 /// * `l1`: Andoyer l1 \[rad\]
 /// * `l2`: Andoyer l2 \[rad\]
 /// * `l3`: Andoyer l3 \[rad\]
 /// * `l`: mean anomaly \[rad\]
 /// * `g`: argument of perigee \[rad\]
 /// * `h`: longitude of the ascending node \[rad\]
-/// * `a`: semi-major axis \[m\]
-/// * `e`: eccentricity \[-\]
+/// * `a`: semi-major axis \[m\]; domain: a \> 0
+/// * `e`: eccentricity \[-\]; domain: 0 \<= e \< 1
 /// * `i`: orbital inclination \[rad\]
-/// * `A`: principal moment about body x \[kg m^2\]
-/// * `B`: principal moment about body y \[kg m^2\]
-/// * `C`: principal moment about body z \[kg m^2\]
-/// * `mu`: G M_Earth \[m^3/s^2\]
+/// * `A`: principal moment about body x \[kg m^2\]; domain: A \> 0
+/// * `B`: principal moment about body y \[kg m^2\]; domain: B \> 0
+/// * `C`: principal moment about body z \[kg m^2\]; domain: C \> 0, A \< B + C, B \< A + C, C \< A + B
+/// * `mu`: G M_Earth \[m^3/s^2\]; domain: mu \> 0
 ///
 /// # Returns
 ///
@@ -170,22 +170,22 @@ pub fn gravity_gradient_F1_n(L1: &[f64], L2: &[f64], L3: &[f64], l1: &[f64], l2:
 ///
 /// # Arguments
 ///
-/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]
-/// * `L2`: Andoyer L2, modulus of the rotational angular momentum (\> 0) \[kg m^2/s\]
-/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]
+/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]; domain: abs(L1) \<= L2
+/// * `L2`: Andoyer L2, modulus of the rotational angular momentum \[kg m^2/s\]; domain: L2 \> 0
+/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]; domain: abs(L3) \<= L2
 /// * `l1`: Andoyer l1 \[rad\]
 /// * `l2`: Andoyer l2 \[rad\]
 /// * `l3`: Andoyer l3 \[rad\]
 /// * `l`: mean anomaly \[rad\]
 /// * `g`: argument of perigee \[rad\]
 /// * `h`: longitude of the ascending node \[rad\]
-/// * `a`: semi-major axis \[m\]
-/// * `e`: eccentricity \[-\]
+/// * `a`: semi-major axis \[m\]; domain: a \> 0
+/// * `e`: eccentricity \[-\]; domain: 0 \<= e \< 1
 /// * `i`: orbital inclination \[rad\]
-/// * `A`: principal moment about body x \[kg m^2\]
-/// * `B`: principal moment about body y \[kg m^2\]
-/// * `C`: principal moment about body z \[kg m^2\]
-/// * `mu`: G M_Earth \[m^3/s^2\]
+/// * `A`: principal moment about body x \[kg m^2\]; domain: A \> 0
+/// * `B`: principal moment about body y \[kg m^2\]; domain: B \> 0
+/// * `C`: principal moment about body z \[kg m^2\]; domain: C \> 0, A \< B + C, B \< A + C, C \< A + B
+/// * `mu`: G M_Earth \[m^3/s^2\]; domain: mu \> 0
 ///
 /// # Returns
 ///
@@ -299,22 +299,22 @@ pub fn hamiltonian_n(L1: &[f64], L2: &[f64], L3: &[f64], l1: &[f64], l2: &[f64],
 ///
 /// # Arguments
 ///
-/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]
-/// * `L2`: Andoyer L2, modulus of the rotational angular momentum (\> 0) \[kg m^2/s\]
-/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]
+/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]; domain: abs(L1) \<= L2
+/// * `L2`: Andoyer L2, modulus of the rotational angular momentum \[kg m^2/s\]; domain: L2 \> 0
+/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]; domain: abs(L3) \<= L2
 /// * `l1`: Andoyer l1 \[rad\]
 /// * `l2`: Andoyer l2 \[rad\]
 /// * `l3`: Andoyer l3 \[rad\]
 /// * `l`: mean anomaly \[rad\]
 /// * `g`: argument of perigee \[rad\]
 /// * `h`: longitude of the ascending node \[rad\]
-/// * `a`: semi-major axis \[m\]
-/// * `e`: eccentricity \[-\]
+/// * `a`: semi-major axis \[m\]; domain: a \> 0
+/// * `e`: eccentricity \[-\]; domain: 0 \<= e \< 1
 /// * `i`: orbital inclination \[rad\]
-/// * `A`: principal moment about body x \[kg m^2\]
-/// * `B`: principal moment about body y \[kg m^2\]
-/// * `C`: principal moment about body z \[kg m^2\]
-/// * `mu`: G M_Earth \[m^3/s^2\]
+/// * `A`: principal moment about body x \[kg m^2\]; domain: A \> 0
+/// * `B`: principal moment about body y \[kg m^2\]; domain: B \> 0
+/// * `C`: principal moment about body z \[kg m^2\]; domain: C \> 0, A \< B + C, B \< A + C, C \< A + B
+/// * `mu`: G M_Earth \[m^3/s^2\]; domain: mu \> 0
 ///
 /// # Returns
 ///
@@ -588,22 +588,22 @@ pub fn equations_of_motion_n(L1: &[f64], L2: &[f64], L3: &[f64], l1: &[f64], l2:
 ///
 /// # Arguments
 ///
-/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]
-/// * `L2`: Andoyer L2, modulus of the rotational angular momentum (\> 0) \[kg m^2/s\]
-/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]
+/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]; domain: abs(L1) \<= L2
+/// * `L2`: Andoyer L2, modulus of the rotational angular momentum \[kg m^2/s\]; domain: L2 \> 0
+/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]; domain: abs(L3) \<= L2
 /// * `l1`: Andoyer l1 \[rad\]
 /// * `l2`: Andoyer l2 \[rad\]
 /// * `l3`: Andoyer l3 \[rad\]
 /// * `l`: mean anomaly \[rad\]
 /// * `g`: argument of perigee \[rad\]
 /// * `h`: longitude of the ascending node \[rad\]
-/// * `a`: semi-major axis \[m\]
-/// * `e`: eccentricity \[-\]
+/// * `a`: semi-major axis \[m\]; domain: a \> 0
+/// * `e`: eccentricity \[-\]; domain: 0 \<= e \< 1
 /// * `i`: orbital inclination \[rad\]
-/// * `A`: principal moment about body x \[kg m^2\]
-/// * `B`: principal moment about body y \[kg m^2\]
-/// * `C`: principal moment about body z \[kg m^2\]
-/// * `mu`: G M_Earth \[m^3/s^2\]
+/// * `A`: principal moment about body x \[kg m^2\]; domain: A \> 0
+/// * `B`: principal moment about body y \[kg m^2\]; domain: B \> 0
+/// * `C`: principal moment about body z \[kg m^2\]; domain: C \> 0, A \< B + C, B \< A + C, C \< A + B
+/// * `mu`: G M_Earth \[m^3/s^2\]; domain: mu \> 0
 ///
 /// # Returns
 ///
@@ -1058,22 +1058,22 @@ pub fn hessian_n(L1: &[f64], L2: &[f64], L3: &[f64], l1: &[f64], l2: &[f64], l3:
 ///
 /// # Arguments
 ///
-/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]
-/// * `L2`: Andoyer L2, modulus of the rotational angular momentum (\> 0) \[kg m^2/s\]
-/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]
+/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]; domain: abs(L1) \<= L2
+/// * `L2`: Andoyer L2, modulus of the rotational angular momentum \[kg m^2/s\]; domain: L2 \> 0
+/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]; domain: abs(L3) \<= L2
 /// * `l1`: Andoyer l1 \[rad\]
 /// * `l2`: Andoyer l2 \[rad\]
 /// * `l3`: Andoyer l3 \[rad\]
 /// * `l`: mean anomaly \[rad\]
 /// * `g`: argument of perigee \[rad\]
 /// * `h`: longitude of the ascending node \[rad\]
-/// * `a`: semi-major axis \[m\]
-/// * `e`: eccentricity \[-\]
+/// * `a`: semi-major axis \[m\]; domain: a \> 0
+/// * `e`: eccentricity \[-\]; domain: 0 \<= e \< 1
 /// * `i`: orbital inclination \[rad\]
-/// * `A`: principal moment about body x \[kg m^2\]
-/// * `B`: principal moment about body y \[kg m^2\]
-/// * `C`: principal moment about body z \[kg m^2\]
-/// * `mu`: G M_Earth \[m^3/s^2\]
+/// * `A`: principal moment about body x \[kg m^2\]; domain: A \> 0
+/// * `B`: principal moment about body y \[kg m^2\]; domain: B \> 0
+/// * `C`: principal moment about body z \[kg m^2\]; domain: C \> 0, A \< B + C, B \< A + C, C \< A + B
+/// * `mu`: G M_Earth \[m^3/s^2\]; domain: mu \> 0
 ///
 /// # Returns
 ///
@@ -1944,22 +1944,22 @@ pub fn derivatives3_n(L1: &[f64], L2: &[f64], L3: &[f64], l1: &[f64], l2: &[f64]
 ///
 /// # Arguments
 ///
-/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]
-/// * `L2`: Andoyer L2, modulus of the rotational angular momentum (\> 0) \[kg m^2/s\]
-/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]
+/// * `L1`: Andoyer L1 = L2 cos J2, angular momentum along the body z-axis \[kg m^2/s\]; domain: abs(L1) \<= L2
+/// * `L2`: Andoyer L2, modulus of the rotational angular momentum \[kg m^2/s\]; domain: L2 \> 0
+/// * `L3`: Andoyer L3 = L2 cos II2, angular momentum along the equatorial Z-axis \[kg m^2/s\]; domain: abs(L3) \<= L2
 /// * `l1`: Andoyer l1 \[rad\]
 /// * `l2`: Andoyer l2 \[rad\]
 /// * `l3`: Andoyer l3 \[rad\]
 /// * `l`: mean anomaly \[rad\]
 /// * `g`: argument of perigee \[rad\]
 /// * `h`: longitude of the ascending node \[rad\]
-/// * `a`: semi-major axis \[m\]
-/// * `e`: eccentricity \[-\]
+/// * `a`: semi-major axis \[m\]; domain: a \> 0
+/// * `e`: eccentricity \[-\]; domain: 0 \<= e \< 1
 /// * `i`: orbital inclination \[rad\]
-/// * `A`: principal moment about body x \[kg m^2\]
-/// * `B`: principal moment about body y \[kg m^2\]
-/// * `C`: principal moment about body z \[kg m^2\]
-/// * `mu`: G M_Earth \[m^3/s^2\]
+/// * `A`: principal moment about body x \[kg m^2\]; domain: A \> 0
+/// * `B`: principal moment about body y \[kg m^2\]; domain: B \> 0
+/// * `C`: principal moment about body z \[kg m^2\]; domain: C \> 0, A \< B + C, B \< A + C, C \< A + B
+/// * `mu`: G M_Earth \[m^3/s^2\]; domain: mu \> 0
 ///
 /// # Returns
 ///
@@ -3488,8 +3488,8 @@ pub fn derivatives4_n(L1: &[f64], L2: &[f64], L3: &[f64], l1: &[f64], l2: &[f64]
 ///
 /// # Arguments
 ///
-/// * `alpha1`: signed frequency of mode 1 \[1/s\]
-/// * `alpha2`: signed frequency of mode 2 \[1/s\]
+/// * `alpha1`: signed frequency of mode 1 \[1/s\]; domain: alpha1 != 0
+/// * `alpha2`: signed frequency of mode 2 \[1/s\]; domain: alpha2 != 0
 /// * `h3`: coefficients of q1^a1 p1^b1 q2^a2 p2^b2, a1+b1+a2+b2 = 3, in the order of the components (q, p dimensionless: the unit of H, that of alpha1) \[1/s\]
 ///   (packed, 20 components: `h3[0]` = h3_3000, `h3[1]` = h3_2100, `h3[2]` = h3_2010, `h3[3]` = h3_2001, `h3[4]` = h3_1200, `h3[5]` = h3_1110, `h3[6]` = h3_1101, `h3[7]` = h3_1020, `h3[8]` = h3_1011, `h3[9]` = h3_1002, `h3[10]` = h3_0300, `h3[11]` = h3_0210, `h3[12]` = h3_0201, `h3[13]` = h3_0120, `h3[14]` = h3_0111, `h3[15]` = h3_0102, `h3[16]` = h3_0030, `h3[17]` = h3_0021, `h3[18]` = h3_0012, `h3[19]` = h3_0003)
 /// * `h4`: coefficients of the degree-4 monomials, same convention \[1/s\]

@@ -29,7 +29,7 @@
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
 /// * `beta`: r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the cylindrical precession; beta = 1: at rest in the orbital frame) \[-\]
 ///
 /// # Returns
@@ -196,7 +196,7 @@ pub fn cylindrical_taylor_n(alpha: &[f64], beta: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
 /// * `beta`: r0/omega0, the absolute spin about the symmetry axis over the orbital rate, signed along the axis (+e_n for the cylindrical precession; beta = 1: at rest in the orbital frame) \[-\]
 ///
 /// # Returns
@@ -462,8 +462,8 @@ pub fn cylindrical_normal_form_n(alpha: &[f64], beta: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
-/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
+/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]; domain: 0 \< theta0 \< pi
 ///
 /// # Returns
 ///
@@ -627,8 +627,8 @@ pub fn conical_taylor_n(alpha: &[f64], theta0: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
-/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
+/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]; domain: 0 \< theta0 \< pi
 ///
 /// # Returns
 ///
@@ -662,8 +662,8 @@ pub fn conical_beta_n(alpha: &[f64], theta0: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
-/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
+/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]; domain: 0 \< theta0 \< pi
 ///
 /// # Returns
 ///
@@ -999,8 +999,8 @@ pub fn conical_normal_form_n(alpha: &[f64], theta0: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
-/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
+/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]; domain: 0 \< theta0 \< pi
 ///
 /// # Returns
 ///
@@ -1169,8 +1169,8 @@ pub fn hyperboloidal_taylor_n(alpha: &[f64], theta0: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
-/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
+/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]; domain: 0 \< theta0 \< pi
 ///
 /// # Returns
 ///
@@ -1204,8 +1204,8 @@ pub fn hyperboloidal_beta_n(alpha: &[f64], theta0: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `alpha`: C/A, the axial over the equatorial moment of inertia (0 \< alpha \<= 2) \[-\]
-/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]
+/// * `alpha`: C/A, the axial over the equatorial moment of inertia \[-\]; domain: 0 \< alpha \<= 2
+/// * `theta0`: precession angle between the symmetry axis and the orbit normal e_n \[rad\]; domain: 0 \< theta0 \< pi
 ///
 /// # Returns
 ///

@@ -107,13 +107,13 @@ fn dd_div(a: Dd, b: Dd) -> Dd {
 ///
 /// # Arguments
 ///
-/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]
-/// * `Re`: orbit radius of the relative equilibrium \[m\]
+/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]; domain: mu \> 0
+/// * `Re`: orbit radius of the relative equilibrium \[m\]; domain: Re \> 0
 /// * `eps`: J2 \* a_E^2 \[m^2\] (either sign)
-/// * `m`: mass of the rigid body \[kg\]
-/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]
-/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]
-/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]
+/// * `m`: mass of the rigid body \[kg\]; domain: m \> 0
+/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]; domain: Ixx \> 0
+/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]; domain: Iyy \> 0
+/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]; domain: Izz \> 0, Ixx \< Iyy + Izz, Iyy \< Ixx + Izz, Izz \< Ixx + Iyy
 ///
 /// # Returns
 ///
@@ -153,14 +153,14 @@ pub fn omega_e_squared_n(mu: &[f64], Re: &[f64], eps: &[f64], m: &[f64], Ixx: &[
 ///
 /// # Arguments
 ///
-/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]
-/// * `Omega`: orbital angular velocity Omega_e, free (not tied to Re by (17)) \[s^-1\]
-/// * `Re`: orbit radius of the relative equilibrium \[m\]
+/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]; domain: mu \> 0
+/// * `Omega`: orbital angular velocity Omega_e, free (not tied to Re by (17)) \[s^-1\]; domain: Omega \> 0
+/// * `Re`: orbit radius of the relative equilibrium \[m\]; domain: Re \> 0
 /// * `eps`: J2 \* a_E^2 \[m^2\] (either sign)
-/// * `m`: mass of the rigid body \[kg\]
-/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]
-/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]
-/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]
+/// * `m`: mass of the rigid body \[kg\]; domain: m \> 0
+/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]; domain: Ixx \> 0
+/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]; domain: Iyy \> 0
+/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]; domain: Izz \> 0, Ixx \< Iyy + Izz, Iyy \< Ixx + Izz, Izz \< Ixx + Iyy
 ///
 /// # Returns
 ///
@@ -285,13 +285,13 @@ pub fn char_coeffs_n(mu: &[f64], Omega: &[f64], Re: &[f64], eps: &[f64], m: &[f6
 ///
 /// # Arguments
 ///
-/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]
-/// * `Re`: orbit radius of the relative equilibrium \[m\]
+/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]; domain: mu \> 0
+/// * `Re`: orbit radius of the relative equilibrium \[m\]; domain: Re \> 0
 /// * `eps`: J2 \* a_E^2 \[m^2\] (either sign)
-/// * `m`: mass of the rigid body \[kg\]
-/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]
-/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]
-/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]
+/// * `m`: mass of the rigid body \[kg\]; domain: m \> 0
+/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]; domain: Ixx \> 0
+/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]; domain: Iyy \> 0
+/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]; domain: Izz \> 0, Ixx \< Iyy + Izz, Iyy \< Ixx + Izz, Izz \< Ixx + Iyy
 ///
 /// # Returns
 ///
@@ -574,13 +574,13 @@ pub fn equilibrium_char_coeffs_n(mu: &[f64], Re: &[f64], eps: &[f64], m: &[f64],
 ///
 /// # Arguments
 ///
-/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]
-/// * `Re`: orbit radius of the relative equilibrium \[m\]
+/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]; domain: mu \> 0
+/// * `Re`: orbit radius of the relative equilibrium \[m\]; domain: Re \> 0
 /// * `eps`: J2 \* a_E^2 \[m^2\] (either sign)
-/// * `m`: mass of the rigid body \[kg\]
-/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]
-/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]
-/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]
+/// * `m`: mass of the rigid body \[kg\]; domain: m \> 0
+/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]; domain: Ixx \> 0
+/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]; domain: Iyy \> 0
+/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]; domain: Izz \> 0, Ixx \< Iyy + Izz, Iyy \< Ixx + Izz, Izz \< Ixx + Iyy
 ///
 /// # Returns
 ///
@@ -664,10 +664,10 @@ pub fn linearly_stable_n(mu: &[f64], Re: &[f64], eps: &[f64], m: &[f64], Ixx: &[
 ///
 /// # Arguments
 ///
-/// * `m`: mass of the rigid body \[kg\]
-/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]
-/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]
-/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]
+/// * `m`: mass of the rigid body \[kg\]; domain: m \> 0
+/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]; domain: Ixx \> 0
+/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]; domain: Iyy \> 0
+/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]; domain: Izz \> 0, Ixx \< Iyy + Izz, Iyy \< Ixx + Izz, Izz \< Ixx + Iyy
 /// * `A2`: coefficient A2 of (38) \[kg^4 m^2 s^-2\]
 /// * `A0`: coefficient A0 of (38) \[kg^4 m^2 s^-4\]
 /// * `B4`: coefficient B4 of (38) \[kg^3 m^4 s^-2\]
@@ -710,8 +710,8 @@ pub fn stable_from_coeffs_n(m: &[f64], Ixx: &[f64], Iyy: &[f64], Izz: &[f64], A2
 ///
 /// # Arguments
 ///
-/// * `sigma_x`: (Izz - Iyy)/Ixx, Eq. (42) \[-\]
-/// * `sigma_y`: (Izz - Ixx)/Iyy, Eq. (42) \[-\]
+/// * `sigma_x`: (Izz - Iyy)/Ixx, Eq. (42) \[-\]; domain: -1 \< sigma_x \< 1
+/// * `sigma_y`: (Izz - Ixx)/Iyy, Eq. (42) \[-\]; domain: -1 \< sigma_y \< 1
 ///
 /// # Returns
 ///
@@ -742,8 +742,8 @@ pub fn classical_stable_n(sigma_x: &[f64], sigma_y: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `sigma_x`: (Izz - Iyy)/Ixx, Eq. (42) \[-\]
-/// * `sigma_y`: (Izz - Ixx)/Iyy, Eq. (42) \[-\]
+/// * `sigma_x`: (Izz - Iyy)/Ixx, Eq. (42) \[-\]; domain: -1 \< sigma_x \< 1
+/// * `sigma_y`: (Izz - Ixx)/Iyy, Eq. (42) \[-\]; domain: -1 \< sigma_y \< 1
 ///
 /// # Returns
 ///
@@ -774,8 +774,8 @@ pub fn lagrange_region_n(sigma_x: &[f64], sigma_y: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `sigma_x`: (Izz - Iyy)/Ixx, Eq. (42) \[-\]
-/// * `sigma_y`: (Izz - Ixx)/Iyy, Eq. (42) \[-\]
+/// * `sigma_x`: (Izz - Iyy)/Ixx, Eq. (42) \[-\]; domain: -1 \< sigma_x \< 1
+/// * `sigma_y`: (Izz - Ixx)/Iyy, Eq. (42) \[-\]; domain: -1 \< sigma_y \< 1
 ///
 /// # Returns
 ///
@@ -807,14 +807,14 @@ pub fn debra_delp_region_n(sigma_x: &[f64], sigma_y: &[f64], out: &mut [f64]) {
 ///
 /// # Arguments
 ///
-/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]
-/// * `Omega`: orbital angular velocity Omega_e, free (not tied to Re by (17)) \[s^-1\]
-/// * `Re`: orbit radius of the relative equilibrium \[m\]
+/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]; domain: mu \> 0
+/// * `Omega`: orbital angular velocity Omega_e, free (not tied to Re by (17)) \[s^-1\]; domain: Omega \> 0
+/// * `Re`: orbit radius of the relative equilibrium \[m\]; domain: Re \> 0
 /// * `eps`: J2 \* a_E^2 \[m^2\] (either sign)
-/// * `m`: mass of the rigid body \[kg\]
-/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]
-/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]
-/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]
+/// * `m`: mass of the rigid body \[kg\]; domain: m \> 0
+/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]; domain: Ixx \> 0
+/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]; domain: Iyy \> 0
+/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]; domain: Izz \> 0, Ixx \< Iyy + Izz, Iyy \< Ixx + Izz, Izz \< Ixx + Iyy
 ///
 /// # Returns
 ///
@@ -1015,14 +1015,14 @@ pub fn system_matrix_n(mu: &[f64], Omega: &[f64], Re: &[f64], eps: &[f64], m: &[
 ///
 /// # Arguments
 ///
-/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]
-/// * `Omega`: orbital angular velocity Omega_e, free (not tied to Re by (17)) \[s^-1\]
-/// * `Re`: orbit radius of the relative equilibrium \[m\]
+/// * `mu`: G\*M1, gravitational parameter of the planet \[m^3 s^-2\]; domain: mu \> 0
+/// * `Omega`: orbital angular velocity Omega_e, free (not tied to Re by (17)) \[s^-1\]; domain: Omega \> 0
+/// * `Re`: orbit radius of the relative equilibrium \[m\]; domain: Re \> 0
 /// * `eps`: J2 \* a_E^2 \[m^2\] (either sign)
-/// * `m`: mass of the rigid body \[kg\]
-/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]
-/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]
-/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]
+/// * `m`: mass of the rigid body \[kg\]; domain: m \> 0
+/// * `Ixx`: principal moment of inertia about body axis i (along R_e) \[kg m^2\]; domain: Ixx \> 0
+/// * `Iyy`: principal moment of inertia about body axis j (along P_e) \[kg m^2\]; domain: Iyy \> 0
+/// * `Izz`: principal moment of inertia about body axis k (spin axis, || e_3) \[kg m^2\]; domain: Izz \> 0, Ixx \< Iyy + Izz, Iyy \< Ixx + Izz, Izz \< Ixx + Iyy
 ///
 /// # Returns
 ///

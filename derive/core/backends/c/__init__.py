@@ -47,7 +47,7 @@ class CBackend(Backend):
 
         doc = [f" * {c_name}: " + k.doc.replace("\n", "\n * "), " *"]
         for a in k.args:
-            doc.append(f" *   {a.name}: {a.doc}")
+            doc.append(f" *   {a.name}: {a.described}")
             if a.components:
                 doc.append(f" *     {a.name}[i], i = 0..{a.width - 1}: {', '.join(a.components)}")
         if model.returns == "predicate":

@@ -206,7 +206,7 @@ class FortranBackend(Backend):
                 "pure function" if model.returns != "array" else "pure subroutine")
         lines = [f"{f_name}: {k.doc}", ""]
         for a in k.args:
-            lines.append(f"  {names[a.name]}: {a.doc}")
+            lines.append(f"  {names[a.name]}: {a.described}")
             if a.components:
                 lines.append(f"    {names[a.name]}(i), i = 1..{a.width}: {', '.join(a.components)}")
         if model.returns == "predicate":

@@ -69,7 +69,7 @@ class NumpyBackend(Backend):
 
         params = []
         for a in k.args:
-            params.append(f"    {a.name} : {a.doc}")
+            params.append(f"    {a.name} : {a.described}")
             if a.components:
                 params.append(f"        array of shape (..., {a.width}), last axis: {', '.join(a.components)}")
         if model.returns == "predicate":

@@ -87,9 +87,7 @@ class RustBackend(Backend):
 
         doc = [doc_text(line) for line in k.doc.splitlines()] + ["", "# Arguments", ""]
         for nm, a in args:
-            line = f"* `{nm}`: {doc_text(a.doc)}"
-            if a.domain:
-                line += f"; domain: {doc_text(a.domain)}"
+            line = f"* `{nm}`: {doc_text(a.described)}"
             doc.append(line)
             if a.components:
                 doc.append(f"  (packed, {a.width} components: " + ", ".join(
