@@ -12,7 +12,7 @@ import dataclasses
 import functools
 import json
 
-from .loader import _generated_dir
+from .loader import generated_dir_path
 
 MANIFEST = "kernels.json"
 
@@ -71,7 +71,7 @@ def _load(path, mtime_ns):
 
 def manifest(*, generated_dir=None) -> dict:
     """generated/kernels.json as a dict (FileNotFoundError with a `make derive` hint)."""
-    path = _generated_dir(generated_dir) / MANIFEST
+    path = generated_dir_path(generated_dir) / MANIFEST
     if not path.is_file():
         raise FileNotFoundError(f"kernel manifest {path} not found; run `make derive` to generate it")
     return _load(str(path), path.stat().st_mtime_ns)

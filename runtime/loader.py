@@ -31,6 +31,7 @@ import warnings
 from pathlib import Path
 
 __all__ = ["load_python", "load_c_library", "build_c", "find_c_compiler", "native_flags", "REPO_ROOT",
+           "generated_dir_path", "build_lock",
            "GENERATED_DIR_VARIABLE", "BUILD_DIR_VARIABLE"]
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
@@ -88,7 +89,9 @@ def _from_environment(variable, default) -> Path:
     return Path(value) if value is not None else Path(default)
 
 
-def _generated_dir(generated_dir=None) -> Path:
+def generated_dir_path(generated_dir=None) -> Path:
+    """The generated tree: ``generated_dir`` if given, else $SATSTAB_GENERATED_DIR, else
+    <repo>/generated."""
     if generated_dir is not None:
         return Path(generated_dir)
     return _from_environment(GENERATED_DIR_VARIABLE, REPO_ROOT / "generated")
@@ -107,7 +110,7 @@ def load_python(name: str, *, generated_dir=None):
     ``generated_kernels.<name>`` (re-imported if the file's sha256 changed).  Raises FileNotFoundError
     with a hint (``make derive``) if the file does not exist.
     """
-    path = _generated_dir(generated_dir) / "python" / f"{name}.py"
+    path = generated_dir_path(generated_dir) / "python" / f"{name}.py"
     if not path.is_file():
         raise FileNotFoundError(
             f"generated Python kernel {path} not found; run `make derive` to generate it")
@@ -170,7 +173,7 @@ def _compile_atomically(cmd_tail, target: Path, cc: str, flags, what: str, verbo
 
 
 @contextlib.contextmanager
-def _build_lock(target: Path):
+def build_lock(target: Path):
     """An exclusive lock on ``<target>.lock`` (where fcntl exists): two processes that need the
     same object compile it once, the second waits and reuses it."""
     target.parent.mkdir(parents=True, exist_ok=True)
@@ -193,7 +196,7 @@ def build_c_object(name: str, *, generated_dir=None, build_dir=None, verbose: bo
     covers the .c and .h contents and the compile command).  ``build_c`` links the shared
     object from it, and the benchmarks' C drivers link it statically, so the (for de Moraes,
     ~9 s) compilation happens once for both."""
-    cdir = _generated_dir(generated_dir) / "c"
+    cdir = generated_dir_path(generated_dir) / "c"
     src, hdr = cdir / f"{name}.c", cdir / f"{name}.h"
     for p in (src, hdr):
         if not p.is_file():
@@ -205,7 +208,7 @@ def build_c_object(name: str, *, generated_dir=None, build_dir=None, verbose: bo
     for part in (src.read_bytes(), hdr.read_bytes(), "\0".join((cc,) + flags).encode()):
         h.update(hashlib.sha256(part).digest())
     obj = _build_dir(build_dir) / f"{name}-{h.hexdigest()[:16]}.o"
-    with _build_lock(obj):
+    with build_lock(obj):
         if not obj.is_file():
             log = _compile_atomically(["-c", "-I", str(cdir), str(src)], obj, cc, flags, f"compiling {src}", verbose)
             tmp = obj.with_name(obj.name + ".log.tmp")
@@ -230,7 +233,7 @@ def build_c(name: str, *, generated_dir=None, build_dir=None, verbose: bool = Fa
     link = ("-shared",)
     h = hashlib.sha256("\0".join((obj.name, cc) + link + LDLIBS).encode())
     so = obj.parent / f"{name}-{h.hexdigest()[:16]}.so"
-    with _build_lock(so):
+    with build_lock(so):
         if not so.is_file():
             _compile_atomically([str(obj), *LDLIBS], so, cc, link, f"linking {obj}", verbose)
     return so

@@ -71,6 +71,19 @@ def _reference(key, name, values):
         return [_real(f(*[env[n] for n in names])) for names, f in outs]
 
 
+def c_batch(lib, k, cols):
+    """The C batch form of manifest kernel ``k`` (runtime.kernel_manifest.KernelInfo) from ``lib``
+    on contiguous float64 columns (one per argument; packed ones n x K): the raw (n, M) doubles it
+    writes (a predicate: its 1.0/0.0 mask); symbol and signature from the manifest entry."""
+    dp = ctypes.POINTER(ctypes.c_double)
+    fn = getattr(lib, k.symbols["c"]["batch"])
+    fn.restype, fn.argtypes = None, [ctypes.c_long] + [dp] * (len(k.args) + 1)
+    n = len(cols[0])
+    out = np.zeros((n, k.n_out if k.returns == "array" else 1))
+    fn(n, *[c.ctypes.data_as(dp) for c in cols], out.ctypes.data_as(dp))
+    return out
+
+
 def reference_error(key, name, info, cols, results, n):
     """Largest error / output scale of ``results`` (rows of a kernel's outputs, e.g. another
     language's scalar form) at the first ``n`` points of ``cols`` (one array per argument of the
@@ -136,8 +149,7 @@ def test_c_batch_forms_equal_numpy_bitwise(key):
     (tests/libm_parity.py; else within twice the 50-digit bound)."""
     lib = load_c_library(key)
     mod = load_python(key)
-    batch_symbol = {k.name: k.symbols["c"]["batch"] for k in kernels(key)}      # the kernel manifest
-    dp = ctypes.POINTER(ctypes.c_double)
+    info = {k.name: k for k in kernels(key)}                                  # the kernel manifest
     rng = np.random.default_rng(37)
     checked = 0
     for name, args in kernel_arguments(key):
@@ -151,12 +163,7 @@ def test_c_batch_forms_equal_numpy_bitwise(key):
             py = mod.__dict__[name](*[c for c in cols])
         py = np.stack([np.asarray(o, dtype=float) for o in py], axis=-1) if isinstance(py, tuple) else np.asarray(py, dtype=float)
         py = py.reshape(n, -1)
-        fn = getattr(lib, batch_symbol[name])
-        fn.restype = None
-        fn.argtypes = [ctypes.c_long] + [dp] * (len(args) + 1)
-        out = np.zeros(py.size)
-        fn(n, *[c.ctypes.data_as(dp) for c in cols], out.ctypes.data_as(dp))
-        out = out.reshape(py.shape)
+        out = c_batch(lib, info[name], cols).reshape(py.shape)
         if numpy_uses_libm():
             # exact: the same operations in the same order (one printer pass, -ffp-contract=off,
             # -fno-tree-slp-vectorize: runtime/loader.py) through the same libm (tests/libm_parity.py)

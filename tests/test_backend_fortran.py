@@ -36,7 +36,7 @@ import pytest
 import sympy as sp
 
 from runtime import kernel_manifest
-from runtime.loader import REPO_ROOT, _build_lock, _generated_dir, find_c_compiler, load_c_library
+from runtime.loader import REPO_ROOT, build_lock, generated_dir_path, find_c_compiler, load_c_library
 from tools.kernel_domains import points
 
 GFORTRAN = shutil.which(os.environ.get("FC") or "gfortran")
@@ -44,7 +44,7 @@ if GFORTRAN is None:
     pytest.skip("gfortran not installed (set FC or install gfortran): the Fortran backend is not "
                 "compiled or checked", allow_module_level=True)
 
-from tests.test_all_kernels import reference_error, BOUND  # noqa: E402  (after the skip: mpmath, sympy)
+from tests.test_all_kernels import BOUND, c_batch, reference_error  # noqa: E402  (after the skip: mpmath, sympy)
 
 BUILD_DIR = REPO_ROOT / "build" / "fortran"
 #: the flags the generated modules' headers state they compile warning-free with
@@ -143,7 +143,7 @@ def _compile(source: str, stem: str, kernels, module):
     key = hashlib.sha256("\0".join((source, driver, GFORTRAN, version, *MODULE_FLAGS, *DRIVER_FLAGS)).encode())
     target = BUILD_DIR / f"{stem}-{key.hexdigest()[:16]}"
     exe = target / "driver"
-    with _build_lock(target):
+    with build_lock(target):
         if not exe.is_file():
             tmp = pathlib.Path(tempfile.mkdtemp(prefix=f".{stem}.", dir=BUILD_DIR))
             try:
@@ -189,19 +189,6 @@ def _columns(x, widths):
     return cols
 
 
-def _c_batch(lib, k, cols):
-    """The C batch form <prefix><name>_n on the columns: (n, M) doubles."""
-    import ctypes
-    dp = ctypes.POINTER(ctypes.c_double)
-    fn = getattr(lib, k.symbols["c"]["batch"])
-    fn.restype = None
-    fn.argtypes = [ctypes.c_long] + [dp] * (len(cols) + 1)
-    n = len(cols[0])
-    out = np.zeros((n, k.n_out if k.returns == "array" else 1))
-    fn(n, *[c.ctypes.data_as(dp) for c in cols], out.ctypes.data_as(dp))
-    return out
-
-
 def _same_bits(a, b):
     """Equal bit patterns, or both NaN."""
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
@@ -215,7 +202,7 @@ _built = {}     # paper key -> its driver executable (the module's object is bes
 def paper_run(key):
     """Compile paper ``key``'s module and driver, run every kernel on N_POINTS in-domain points:
     {kernel name: (KernelInfo, input columns, Fortran scalar, Fortran batch, C batch)}."""
-    gen = _generated_dir()
+    gen = generated_dir_path()
     src = gen / "fortran" / f"{key}.f90"
     if not src.is_file():
         raise FileNotFoundError(f"generated Fortran module {src} not found; run `make derive` to generate it")
@@ -225,15 +212,15 @@ def paper_run(key):
     inputs = [_columns(points(key, k.widths, rng, N_POINTS, kernel=k.name), k.widths) for k in kernels]
     lib = load_c_library(key)
     results = _run(exe, kernels, inputs)
-    return {k.name: (k, cols, s, b, _c_batch(lib, k, cols)) for k, cols, (s, b) in zip(kernels, inputs, results)}
+    return {k.name: (k, cols, s, b, c_batch(lib, k, cols)) for k, cols, (s, b) in zip(kernels, inputs, results)}
 
 
 # -- the tests ------------------------------------------------------------------------------------
 
 def test_every_paper_has_a_fortran_module():
-    assert PAPERS, f"kernel manifest {_generated_dir() / 'kernels.json'} not found; run `make derive`"
+    assert PAPERS, f"kernel manifest {generated_dir_path() / 'kernels.json'} not found; run `make derive`"
     for key, kernels in PAPERS.items():
-        assert (_generated_dir() / "fortran" / f"{key}.f90").is_file(), key
+        assert (generated_dir_path() / "fortran" / f"{key}.f90").is_file(), key
         assert all("fortran" in k.symbols for k in kernels), key
 
 
@@ -318,7 +305,7 @@ def test_long_statements_split_exactly(tmp_path):
     import ctypes
     lib = ctypes.CDLL(str(tmp_path / "ls.so"))
 
-    class Info:        # what the driver and _c_batch read of a manifest entry
+    class Info:        # what the driver and c_batch read of a manifest entry
         def __init__(self, m):
             self.returns, self.n_out = m.returns, m.n_out
             self.args = [type("A", (), {"width": 1})()] * 3
@@ -329,6 +316,6 @@ def test_long_statements_split_exactly(tmp_path):
     rng = np.random.default_rng(5)
     cols = [rng.uniform(-2, 2, 50) for _ in names]
     for info, (scalar, batch) in zip(infos, _run(exe, infos, [cols, cols])):
-        c = _c_batch(lib, info, cols)
+        c = c_batch(lib, info, cols)
         # exact: the same operations in the same order as C (the split changes none)
         assert np.all(_same_bits(scalar, c)) and np.all(_same_bits(batch, c))

@@ -40,7 +40,7 @@ import numpy as np
 import pytest
 
 from runtime import kernel_manifest
-from runtime.loader import REPO_ROOT, _build_lock, _generated_dir, load_c_library
+from runtime.loader import REPO_ROOT, build_lock, generated_dir_path, load_c_library
 from tests.toolchains import find_cargo
 from tools.kernel_domains import points
 
@@ -51,7 +51,7 @@ if CARGO is None:
     pytest.skip("cargo (with rustc >= 1.68) not found (set CARGO or install Rust): the Rust backend is not built or checked",
                 allow_module_level=True)
 
-from tests.test_all_kernels import reference_error, BOUND  # noqa: E402  (after the skip: mpmath, sympy)
+from tests.test_all_kernels import BOUND, c_batch, reference_error  # noqa: E402  (after the skip: mpmath, sympy)
 
 BUILD_DIR = REPO_ROOT / "build" / "rust"
 CRATE = BUILD_DIR / "crate"
@@ -189,10 +189,10 @@ satstab_kernels = { path = "../crate" }
 def build():
     """Copy the generated crate to build/rust/crate, write the driver, build both (debug);
     the driver executable.  Prints the build time (near zero when cached)."""
-    src = _generated_dir() / "rust"
+    src = generated_dir_path() / "rust"
     if not (src / "Cargo.toml").is_file():
         raise FileNotFoundError(f"generated Rust crate {src} not found; run `make derive` to generate it")
-    with _build_lock(BUILD_DIR / "sync"):
+    with build_lock(BUILD_DIR / "sync"):
         _sync(src, CRATE)
         _write_if_changed(DRIVER / "Cargo.toml", DRIVER_TOML)
         _write_if_changed(DRIVER / "src" / "main.rs", _driver_source(KERNELS))
@@ -232,19 +232,6 @@ def _run(exe, indices, inputs):
     return out
 
 
-def _c_batch(lib, k, cols):
-    """The C batch form <prefix><name>_n on the columns: (n, M) doubles."""
-    import ctypes
-    dp = ctypes.POINTER(ctypes.c_double)
-    fn = getattr(lib, k.symbols["c"]["batch"])
-    fn.restype = None
-    fn.argtypes = [ctypes.c_long] + [dp] * (len(cols) + 1)
-    n = len(cols[0])
-    out = np.zeros((n, k.n_out if k.returns == "array" else 1))
-    fn(n, *[c.ctypes.data_as(dp) for c in cols], out.ctypes.data_as(dp))
-    return out
-
-
 def _same_bits(a, b):
     """Equal bit patterns, or both NaN."""
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
@@ -262,7 +249,7 @@ def paper_run(key):
               for j in indices]
     lib = load_c_library(key)
     results = _run(exe, indices, inputs)
-    return {KERNELS[j].name: (KERNELS[j], cols, s, b, _c_batch(lib, KERNELS[j], cols))
+    return {KERNELS[j].name: (KERNELS[j], cols, s, b, c_batch(lib, KERNELS[j], cols))
             for j, cols, (s, b) in zip(indices, inputs, results)}
 
 
@@ -363,8 +350,8 @@ def _rust_statements(source, name):
 # -- the tests ------------------------------------------------------------------------------------
 
 def test_every_paper_has_a_rust_module():
-    assert PAPERS, f"kernel manifest {_generated_dir() / 'kernels.json'} not found; run `make derive`"
-    crate = _generated_dir() / "rust"
+    assert PAPERS, f"kernel manifest {generated_dir_path() / 'kernels.json'} not found; run `make derive`"
+    crate = generated_dir_path() / "rust"
     assert (crate / "src" / "lib.rs").is_file(), f"{crate} not found; run `make derive`"
     lib = (crate / "src" / "lib.rs").read_text()
     for key, kernels in PAPERS.items():
@@ -384,7 +371,7 @@ def test_rust_statements_read_as_c(key):
     x.f() read as f(x).  This checks the grouping Rust gives the printed text (unary minus
     against method calls, typed literals, dropped parentheses, if/else against ?:) at every
     operation, not only at the sample points of test_rust_equals_c_bitwise."""
-    gen = _generated_dir()
+    gen = generated_dir_path()
     c_src, rust_src = (gen / "c" / f"{key}.c").read_text(), (gen / "rust" / "src" / f"{key}.rs").read_text()
     for k in PAPERS[key]:
         c, rust = _c_statements(c_src, k.symbols["c"]["scalar"]), _rust_statements(rust_src, k.name)

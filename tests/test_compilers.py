@@ -120,10 +120,10 @@ def test_every_compiler_gives_the_numpy_results(tmp_path, cc):
         libs[mod] = ctypes.CDLL(str(so))
     rng = np.random.default_rng(5)
     wgx, dm = load_python("wang_gui_xu"), load_python("de_moraes")
-    f = libs["wang_gui_xu"].wgx_omega_e_squared
-    f.restype, f.argtypes = ctypes.c_double, [ctypes.c_double] * 7
-    g = libs["de_moraes"].dm_gravity_gradient_F1
-    g.restype, g.argtypes = ctypes.c_double, [ctypes.c_double] * 16
+    from runtime.ckernels import CFrontEnd
+    from runtime.kernel_manifest import kernels
+    f = CFrontEnd("wang_gui_xu", libs["wang_gui_xu"], kernels("wang_gui_xu")).omega_e_squared.raw   # typed from kernels.json
+    g = CFrontEnd("de_moraes", libs["de_moraes"], kernels("de_moraes")).gravity_gradient_F1.raw
     for _ in range(50):
         a = (3.986005e14, rng.uniform(6.5e6, 9e6), rng.uniform(-1e13, 2e13), 1.0, *rng.uniform(1e3, 1e4, 3))
         assert f(*a) == float(wgx.omega_e_squared(*a))

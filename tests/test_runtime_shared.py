@@ -74,6 +74,6 @@ def test_environment_variables_paper_neutral_and_deprecated_names(tmp_path, monk
     monkeypatch.delenv(loader.GENERATED_DIR_VARIABLE)
     monkeypatch.setenv("WGX_GENERATED_DIR", str(tmp_path / "g"))
     with pytest.warns(DeprecationWarning, match="WGX_GENERATED_DIR is deprecated; use SATSTAB_GENERATED_DIR"):
-        assert loader._generated_dir() == tmp_path / "g"
+        assert loader.generated_dir_path() == tmp_path / "g"
     monkeypatch.setenv(loader.GENERATED_DIR_VARIABLE, str(tmp_path / "new"))
-    assert loader._generated_dir() == tmp_path / "new"
+    assert loader.generated_dir_path() == tmp_path / "new"

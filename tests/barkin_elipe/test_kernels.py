@@ -16,6 +16,8 @@ import sympy as sp
 
 from derive.barkin_elipe import kernels as K, restricted as RS, unrestricted as UN
 from derive.barkin_elipe.symbols import beta, coefficient_symbols, eps, p, psi, r
+from runtime.ckernels import CFrontEnd
+from runtime.kernel_manifest import kernels
 
 NAMES6 = coefficient_symbols(3, K.FORCE_DEGREE)
 U = 2.0 ** -53   # unit roundoff of IEEE double
@@ -97,12 +99,9 @@ def test_restricted_kernels_vs_derivation(be_py, k):
             assert abs(float(g) - float(ref)) <= tol
 
 
-def _c_fn(lib, name, n_scalar, n_packed, n_out, restype=None):
-    f = getattr(lib, name)
-    dp = ctypes.POINTER(ctypes.c_double)
-    f.argtypes = [ctypes.c_double] * n_scalar + ([dp] if n_packed else []) + ([dp] if n_out else [])
-    f.restype = restype
-    return f
+def _c_fn(lib, name):
+    """The ctypes function of C kernel ``name``, typed from the kernel manifest (runtime.ckernels)."""
+    return getattr(CFrontEnd("barkin_elipe", lib, kernels("barkin_elipe")), name.removeprefix("be_")).raw
 
 
 def test_c_equals_numpy_all_kernels(be_py):
@@ -110,10 +109,10 @@ def test_c_equals_numpy_all_kernels(be_py):
     lib = load_c_library("barkin_elipe")
     dp = ctypes.POINTER(ctypes.c_double)
     rng = np.random.default_rng(5)
-    ff = _c_fn(lib, "be_force_function", 3, True, 6)
-    sf = _c_fn(lib, "be_stability_form", 5, True, 3)
-    st = _c_fn(lib, "be_stationary_stable", 5, True, 0, restype=ctypes.c_int)
-    r3 = _c_fn(lib, "be_restricted3", 5, False, 2)
+    ff = _c_fn(lib, "be_force_function")
+    sf = _c_fn(lib, "be_stability_form")
+    st = _c_fn(lib, "be_stationary_stable")
+    r3 = _c_fn(lib, "be_restricted3")
     for _ in range(50):
         co = rng.uniform(-1, 1, len(NAMES6))
         rv, pv, ev, bv, pp = rng.uniform(0.9, 1.1), rng.uniform(0, 6.28), rng.uniform(0.01, 0.3), rng.uniform(0.1, 2), rng.uniform(0.9, 1.1)

@@ -79,10 +79,10 @@ def test_series_kernel_matches_derivation_40_digits(be_py):
 def test_c_series_kernel_equals_numpy(be_py):
     from runtime.loader import load_c_library
     lib = load_c_library("barkin_elipe")
-    fn = lib.be_series_coefficients_packed
+    from runtime.ckernels import CFrontEnd
+    from runtime.kernel_manifest import kernels
+    fn = CFrontEnd("barkin_elipe", lib, kernels("barkin_elipe")).series_coefficients_packed.raw
     dp = ctypes.POINTER(ctypes.c_double)
-    fn.argtypes = [ctypes.c_double, ctypes.c_double, dp, dp]
-    fn.restype = None
     rng = np.random.default_rng(3)
     names = be_py.SERIES_COEFFICIENTS
     for _ in range(20):

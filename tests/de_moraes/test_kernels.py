@@ -14,6 +14,8 @@ import numpy as np
 import pytest
 
 from derive.de_moraes import kernels as K
+from runtime.ckernels import CFrontEnd
+from runtime.kernel_manifest import kernels
 from runtime.loader import load_c_library
 from tests.de_moraes import reference as ref
 
@@ -80,14 +82,9 @@ def test_numpy_kernel_against_50_digit_reference(dm_py, name):
 
 
 def _c_call(lib, name, p, nout):
-    fn = getattr(lib, "dm_" + name)
-    dp = ctypes.POINTER(ctypes.c_double)
-    if nout == 1:
-        fn.restype, fn.argtypes = ctypes.c_double, [ctypes.c_double] * 16
-        return np.array([fn(*p)])
-    fn.restype, fn.argtypes = None, [ctypes.c_double] * 16 + [dp]
-    out = np.zeros(nout)
-    fn(*p, out.ctypes.data_as(dp))
+    """The C kernel ``name`` through the manifest-typed front end (runtime.ckernels)."""
+    out = np.asarray(getattr(CFrontEnd("de_moraes", lib, kernels("de_moraes")), name)(*p), dtype=float).ravel()
+    assert out.shape == (nout,)          # a matrix (the Hessian) row-major, as the numpy side
     return out
 
 
@@ -121,8 +118,7 @@ def test_normal_form4_kernel_against_the_numeric_normaliser(dm_py, dm_c):
     from runtime.normal_form import kovalev_savchenko
     rng = np.random.default_rng(11)
     dp = ctypes.POINTER(ctypes.c_double)
-    fn = dm_c.dm_normal_form4
-    fn.restype, fn.argtypes = None, [ctypes.c_double, ctypes.c_double, dp, dp, dp]
+    fn = CFrontEnd("de_moraes", dm_c, kernels("de_moraes")).normal_form4.raw     # typed from kernels.json
     worst = 0.0
     for _ in range(10):
         a1, a2, h3, h4 = _random_nf_input(rng)

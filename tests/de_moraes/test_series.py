@@ -136,11 +136,11 @@ def test_generated_kernel_against_the_exact_potential():
              four, each > 1e6 x the e = 0 rounding bound).
     A Hansen coefficient wrong by 1e-10 relative (in the kernel or in its derivation) moves
     the e = 0.005 value by ~1e-12 -- invisible here; the e^1 term of a wrong order would not be."""
+    from runtime.ckernels import CFrontEnd
+    from runtime.kernel_manifest import kernels
     from runtime.loader import load_c_library, load_python
-    import ctypes
     py = load_python("de_moraes")
-    c = load_c_library("de_moraes").dm_gravity_gradient_F1
-    c.restype, c.argtypes = ctypes.c_double, [ctypes.c_double] * 16
+    c = CFrontEnd("de_moraes", load_c_library("de_moraes"), kernels("de_moraes")).gravity_gradient_F1
     u = 2.0 ** -53
     for fn in (lambda *a: float(py.gravity_gradient_F1(*a)), c):
         with mp.workdps(DPS):
