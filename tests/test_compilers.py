@@ -40,11 +40,15 @@ def test_report_compilers():
 
 
 def _compile(cc, lang, std, src, out, extra=()):
-    if cc == "tcc":
+    """Compile ``src`` with the strict flags; ``out=None``: diagnostics only (-fsyntax-only: the
+    front end's warnings, all that -Wall -Wextra -Wpedantic give at -O0, in a third of the time;
+    the optimised gcc build, -O3 with the native flags, is checked warning-free by
+    tests/test_generated_fresh.py::test_c_compiles_warning_free, and the libraries below use -O2)."""
+    if cc == "tcc":                      # tcc has no -fsyntax-only
         cmd = [cc, "-Wall", "-Werror", *extra, "-c", str(src), "-o", str(out)]
+    elif out is None:
+        cmd = [cc, "-x", lang, std, *STRICT, *extra, "-fsyntax-only", str(src)]
     else:
-        # -O0: the front-end diagnostics (the optimised gcc build, -O3 with the native flags, is
-        # checked warning-free by test_generated_fresh.py; the other libraries below use -O2)
         cmd = [cc, "-x", lang, std, *STRICT, "-O0", *extra, "-c", str(src), "-o", str(out)]
     return subprocess.run(cmd, capture_output=True, text=True)
 
@@ -54,7 +58,7 @@ def _compile(cc, lang, std, src, out, extra=()):
 def test_compiles_warning_free(tmp_path, mod, cc, lang, std):
     if not FOUND[cc]:
         pytest.skip(f"{cc} not installed")
-    r = _compile(cc, lang, std, GEN / f"{mod}.c", tmp_path / "k.o")
+    r = _compile(cc, lang, std, GEN / f"{mod}.c", tmp_path / "k.o" if cc == "tcc" else None)
     assert r.returncode == 0 and r.stderr == "" and r.stdout == "", r.stderr
 
 

@@ -256,10 +256,10 @@ def real_expression(real_terms, angle_symbols, small=None, to_expr=None):
     """sum eps^p (a cos k.theta + b sin k.theta) as a SymPy expression (from real_form);
     ``to_expr`` converts a ring coefficient (default: ``as_expr``)."""
     to_expr = to_expr or (lambda c: c.as_expr() if hasattr(c, "as_expr") else QQ_I.to_sympy(c))
-    total = sp.S.Zero
+    parts = []                           # one Add at the end: += would re-sort the sum every term
     for (p, k), (a, b) in sorted(real_terms.items(), key=lambda kv: (kv[0][0], kv[0][1])):
         a, b = to_expr(a), to_expr(b)
         arg = angle_combination(k, angle_symbols)
         w = small ** p if (small is not None and p) else 1
-        total += w * (a * sp.cos(arg) + b * sp.sin(arg)) if any(k) else w * a
-    return total
+        parts.append(w * (a * sp.cos(arg) + b * sp.sin(arg)) if any(k) else w * a)
+    return sp.Add(*parts)

@@ -109,7 +109,9 @@ def f1_expression(N: int, trig=True):
     """F1 to order e^N as one SymPy expression in the angles (and i, II2, J2 if ``trig``)."""
     h1, h2 = (real_expression(t, ANGLES, e, coefficient_to_expr) for t in f1_real_terms(N))
     expr = mu / a ** 3 * ((2 * C - A - B) / 2 * h1 + (A - B) / 4 * h2)
-    return expr.subs(TRIG_OF) if trig else expr
+    # xreplace: TRIG_OF maps symbols to functions of other symbols, so the structural
+    # replacement is the substitution (and 2x faster than subs on this ~3e4-operation tree)
+    return expr.xreplace(TRIG_OF) if trig else expr
 
 
 def f1_term_count(N: int):
