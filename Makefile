@@ -29,9 +29,10 @@ derive-force: $(STAMP)
 
 # Both cores (pytest-xdist, --dist loadgroup: a module's tests stay in one worker, and each paper's
 # build is made once and shared by its freshness and registry tests: tests/conftest.py);
-# the ten slowest tests are listed at the end.
+# the ten slowest tests are listed at the end, and every skip with its reason (-rs: a missing
+# toolchain -- clang, tcc, gfortran, cargo -- skips its tests, saying which).
 test: $(STAMP)
-	$(PY) -m pytest -q -n 2 --dist loadgroup --durations=10 tests
+	$(PY) -m pytest -q -rs -n 2 --dist loadgroup --durations=10 tests
 
 # The papers, in the order of common/papers.py (the one list of papers); expanded in the
 # recipes, after the venv exists.

@@ -61,7 +61,7 @@ def _build_and_run(lang, code, tmp):
         (tmp / "example.py").write_text(code)
         return _run([sys.executable, "-W", "error", tmp / "example.py"], REPO_ROOT).stdout
     if lang == "fortran":
-        fc = _need("gfortran")
+        fc = _need(os.environ.get("FC") or "gfortran")
         (tmp / "example.f90").write_text(code)
         _run([fc, "-std=f2008", "-Wall", "-Wextra", "-Werror", "-pedantic", "-ffp-contract=off",
               GEN / "fortran" / "wang_gui_xu.f90", "example.f90", "-o", "example"], tmp)
