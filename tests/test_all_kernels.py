@@ -19,6 +19,7 @@ import sympy as sp
 
 from common.papers import PAPERS
 from tools.kernel_domains import kernel_arguments, points
+from runtime import kernel_manifest
 from runtime.kernel_manifest import kernels
 from runtime.loader import load_c_library, load_python
 from tests.libm_parity import numpy_uses_libm
@@ -69,6 +70,22 @@ def _reference(key, name, values):
         for sym, names, f in steps:
             env[sym] = f(*[env[n] for n in names])
         return [_real(f(*[env[n] for n in names])) for names, f in outs]
+
+
+def manifest_papers():
+    """{paper key: [KernelInfo]} of generated/kernels.json ({} if it is missing: the tests
+    parametrised by it then collect nothing, and the freshness test says `make derive`)."""
+    try:
+        return {k: kernels(k) for k in kernel_manifest.papers()}
+    except FileNotFoundError:
+        return {}
+
+
+def manifest_cases(papers):
+    """One pytest parameter (key, kernel name) per kernel, in its paper's xdist group (the tests
+    that need the paper's build share it)."""
+    return [pytest.param(key, k.name, id=f"{key}.{k.name}", marks=pytest.mark.xdist_group(f"paper:{key}"))
+            for key, ks in papers.items() for k in ks]
 
 
 def c_batch(lib, k, cols):

@@ -35,7 +35,6 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from runtime import kernel_manifest
 from runtime.loader import REPO_ROOT, build_lock, generated_dir_path, find_c_compiler, load_c_library
 from tools.kernel_domains import points
 
@@ -44,7 +43,7 @@ if GFORTRAN is None:
     pytest.skip("gfortran not installed (set FC or install gfortran): the Fortran backend is not "
                 "compiled or checked", allow_module_level=True)
 
-from tests.test_all_kernels import BOUND, c_batch, reference_error  # noqa: E402  (after the skip: mpmath, sympy)
+from tests.test_all_kernels import BOUND, c_batch, manifest_cases, manifest_papers, reference_error  # noqa: E402  (after the skip: mpmath, sympy)
 
 BUILD_DIR = REPO_ROOT / "build" / "fortran"
 #: the flags the generated modules' headers state they compile warning-free with
@@ -55,16 +54,8 @@ N_POINTS = 300          # per kernel, for the bitwise comparisons
 N_REFERENCE = 3         # per kernel, for the 50-digit references (mpmath: slow)
 
 
-def _papers():
-    try:
-        return {k: kernel_manifest.kernels(k) for k in kernel_manifest.papers()}
-    except FileNotFoundError:
-        return {}
-
-
-PAPERS = _papers()
-CASES = [pytest.param(key, k.name, id=f"{key}.{k.name}", marks=pytest.mark.xdist_group(f"paper:{key}"))
-         for key, ks in PAPERS.items() for k in ks]
+PAPERS = manifest_papers()
+CASES = manifest_cases(PAPERS)
 
 
 # -- the driver program ---------------------------------------------------------------------------

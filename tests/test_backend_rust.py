@@ -39,7 +39,6 @@ import time
 import numpy as np
 import pytest
 
-from runtime import kernel_manifest
 from runtime.loader import REPO_ROOT, build_lock, generated_dir_path, load_c_library
 from tests.toolchains import find_cargo
 from tools.kernel_domains import points
@@ -51,7 +50,7 @@ if CARGO is None:
     pytest.skip("cargo (with rustc >= 1.68) not found (set CARGO or install Rust): the Rust backend is not built or checked",
                 allow_module_level=True)
 
-from tests.test_all_kernels import BOUND, c_batch, reference_error  # noqa: E402  (after the skip: mpmath, sympy)
+from tests.test_all_kernels import BOUND, c_batch, manifest_cases, manifest_papers, reference_error  # noqa: E402  (after the skip: mpmath, sympy)
 
 BUILD_DIR = REPO_ROOT / "build" / "rust"
 CRATE = BUILD_DIR / "crate"
@@ -61,17 +60,9 @@ N_POINTS = 300          # per kernel, for the bitwise comparisons
 N_REFERENCE = 4         # per kernel, for the 50-digit references (mpmath: slow)
 
 
-def _papers():
-    try:
-        return {k: kernel_manifest.kernels(k) for k in kernel_manifest.papers()}
-    except FileNotFoundError:
-        return {}
-
-
-PAPERS = _papers()
+PAPERS = manifest_papers()
 KERNELS = [k for ks in PAPERS.values() for k in ks]          # the driver's kernel j
-CASES = [pytest.param(key, k.name, id=f"{key}.{k.name}", marks=pytest.mark.xdist_group(f"paper:{key}"))
-         for key, ks in PAPERS.items() for k in ks]
+CASES = manifest_cases(PAPERS)
 
 
 def _cargo(*args, cwd):

@@ -69,6 +69,13 @@ class PrinterRules:
         return self._literal(PI_DIGITS)
 
 
+def dd_arguments(op, printer, name=str):
+    """The arguments of a double-double operation (derive.core.doubledouble.DDOp) as one
+    comma-separated text: a name (a temporary or an argument) through ``name`` (a backend's
+    renaming), an integer constant as the printer's double literal."""
+    return ", ".join(name(a) if isinstance(a, str) else printer._literal(f"{a}.0") for a in op.args)
+
+
 def sorted_args(expr):
     """The arguments of a Boolean And/Or in the order every backend prints them."""
     return sorted(expr.args, key=sp.default_sort_key)

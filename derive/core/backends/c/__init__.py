@@ -12,13 +12,8 @@ from __future__ import annotations
 import pathlib
 
 from ..base import Backend
+from ..printing import dd_arguments
 from .printer import CPrinter
-
-#: C spelling of a double-double operation's argument: a temporary's or argument's name, or an
-#: integer constant (derive/core/doubledouble.py) as a double literal
-def _dd_arg(a):
-    return a if isinstance(a, str) else f"{a}.0"
-
 
 def _param(arg):
     return f"const double {arg.name}[{arg.width}]" if arg.components else f"double {arg.name}"
@@ -86,7 +81,7 @@ class CBackend(Backend):
             batch_params=batch_params, batch_params_restrict=batch_params_restrict,
             equations=", ".join(k.equations),
             unused=model.unused, unpack=model.unpack,
-            dd_ops=[(op.out, op.op, ", ".join(_dd_arg(a) for a in op.args)) for op in model.dd_ops],
+            dd_ops=[(op.out, op.op, dd_arguments(op, pr)) for op in model.dd_ops],
             dd_outputs=model.dd_outputs,
             steps=[(str(s), pr.doprint(e)) for s, e in model.assignments],
             returns_value=model.returns != "array", outputs=outputs,

@@ -22,6 +22,7 @@ import pathlib
 import textwrap
 
 from ..base import Backend
+from ..printing import dd_arguments
 from .printer import KIND, MAX_LINE, FortranPrinter, StatementSplitter, fortran_names, wrap
 
 INDENT = 4          # statements of a procedure body (the procedure itself at 2)
@@ -33,12 +34,6 @@ INTRINSICS = ("sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sin
               "ceiling", "real", "int", "dble", "erf", "gamma")
 DD_FUNCTIONS = ("dd_quick_two_sum", "dd_two_sum", "dd_two_prod", "dd_from", "dd_add", "dd_mul",
                 "dd_mul_d", "dd_neg", "dd_div")
-
-
-def _dd_arg(a, names):
-    """A double-double operation's argument: a temporary's or argument's Fortran name, or an
-    integer constant (derive/core/doubledouble.py) as a real(dp) literal."""
-    return names[a] if isinstance(a, str) else f"{a}.0_{KIND}"
 
 
 def comment(text, indent=0, hang=2):
@@ -142,7 +137,7 @@ class FortranBackend(Backend):
         for arr, i, comp in model.unpack:
             body.append(f"{' ' * INDENT}{names[comp]} = {names[arr]}({i + 1})")
         for op in model.dd_ops:
-            call = f"dd_{op.op}({', '.join(_dd_arg(a, names) for a in op.args)})"
+            call = f"dd_{op.op}({dd_arguments(op, pr, names.__getitem__)})"
             body += wrap(f"{names[op.out]} = {call}", INDENT)
         for name, ddname in model.dd_outputs:
             body.append(f"{' ' * INDENT}{names[name]} = {names[ddname]}%hi  ! evaluated in double-double")

@@ -11,11 +11,8 @@ from __future__ import annotations
 import pathlib
 
 from ..base import Backend
+from ..printing import dd_arguments
 from .printer import ArrayPrinter, ScalarPrinter
-
-
-def _dd_arg(a):
-    return a if isinstance(a, str) else f"{a}.0"
 
 
 def _last_uses(assignments, results):
@@ -52,9 +49,6 @@ class NumpyBackend(Backend):
     folder = pathlib.Path(__file__).resolve().parent
     outputs = (("module.py.j2", "python/{module}.py"),)
 
-    def __init__(self):
-        self._math_names = set()
-
     def symbols(self, model, paper):
         name = f"{paper.module}.{model.kernel.name}"      # one function: scalars and arrays
         return {"scalar": name, "batch": name}
@@ -90,7 +84,6 @@ class NumpyBackend(Backend):
             codes = [c if e.free_symbols else f"float({c})" for c, e in zip(sc_results, model.results)]
             fast_return = ("value" if len(codes) == 1 else "tuple", codes)
         sc_steps = [(str(s), sp_.doprint(e)) for s, e in model.assignments]
-        self._math_names |= sp_.math_names       # after every scalar-path print of the kernel
         dels = _last_uses(model.assignments, model.results)
         tails = ", ".join(f"{a.name}[..., 0]" if a.components else a.name for a in k.args)
         return dict(
@@ -100,7 +93,7 @@ class NumpyBackend(Backend):
             layout=_pack_layout(model.results) if k.shape else None, shape=str(k.shape),
             fast_test=" and ".join(tests), packed=packed,
             unpack=model.unpack,
-            dd_ops=[(op.out, op.op, ", ".join(_dd_arg(a) for a in op.args)) for op in model.dd_ops],
+            dd_ops=[(op.out, op.op, dd_arguments(op, ap)) for op in model.dd_ops],
             dd_outputs=model.dd_outputs,
             sc_steps=sc_steps,
             fast_return=fast_return,
@@ -110,14 +103,13 @@ class NumpyBackend(Backend):
             py_steps=[(str(s), ap.doprint(e), d) for (s, e), d in zip(model.assignments, dels)],
             array_return="matrix" if k.shape else ("single" if len(k.outputs) == 1 else "tuple"),
             py_outputs=[ap.doprint(e) for e in model.results],
-            tails=tails, dtype="bool" if model.returns == "predicate" else "float")
-
-    def paper_files(self, models, paper):
-        self._math_names = set()
-        return super().paper_files(models, paper)
+            tails=tails, dtype="bool" if model.returns == "predicate" else "float",
+            math_names=sp_.math_names)           # read after every scalar-path print above
 
     def paper_data(self, models, items, paper):
-        return dict(uses_dd=any(m.dd_ops for m in models), scalar_math=sorted(self._math_names))
+        # the module's `from math import ... as _m_...` line: every function the fast paths call
+        return dict(uses_dd=any(m.dd_ops for m in models),
+                    scalar_math=sorted(set().union(*[it["math_names"] for it in items])))
 
 
 BACKEND = NumpyBackend()

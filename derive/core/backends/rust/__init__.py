@@ -20,6 +20,7 @@ import pathlib
 import re
 
 from ..base import Backend
+from ..printing import dd_arguments
 from .printer import RustPrinter, statement
 
 #: the crate's package (and library) name
@@ -40,12 +41,6 @@ def _dd_closure(ops):
             need.add(op)
             todo.extend(_DD_NEEDS[op])
     return need
-
-
-def _dd_arg(a, ident):
-    """A double-double operation's argument: a temporary's or an argument's name, or an integer
-    constant (derive/core/doubledouble.py) as an f64 literal."""
-    return ident(a) if isinstance(a, str) else f"{a}.0"
 
 
 _MARKDOWN = re.compile(r"([\\`*\[\]<>])")
@@ -146,8 +141,7 @@ class RustBackend(Backend):
             name=k.name, params=params, rtype=rtype, doc_lines=doc, batch_doc=batch_doc,
             unused=[ident(u) for u in model.unused],
             unpack=[(ident(arr), i, ident(comp)) for arr, i, comp in model.unpack],
-            dd_ops=[(ident(op.out), op.op, ", ".join(_dd_arg(a, ident) for a in op.args))
-                    for op in model.dd_ops],
+            dd_ops=[(ident(op.out), op.op, dd_arguments(op, pr, ident)) for op in model.dd_ops],
             dd_outputs=[(ident(nm), ident(dd)) for nm, dd in model.dd_outputs],
             steps=[(ident(str(s)), statement(pr.doprint(e))) for s, e in model.assignments],
             tail=tail, elements=elements,
