@@ -4,6 +4,8 @@
 #   make figures  stability maps (build/figures/)
 #   make bench    side-by-side timings
 #   make accuracy Wang-Gui-Xu kernels vs the 50-digit reference
+#   make mutation mutation testing of the decision code (tools/mutation.py; not part of make test)
+#   make mutation-check  the equivalent-mutant list names only mutants that exist (CI runs it)
 #   make run ARGS="..."  python -m runtime ... (your own case; README "Your own case")
 # Both derive and test create .venv with the pinned requirements on first use.
 
@@ -11,14 +13,20 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.requirements-installed
+DEV_STAMP := $(VENV)/.dev-requirements-installed
 
-.PHONY: derive derive-force test figures bench accuracy clean venv run
+.PHONY: derive derive-force test figures bench accuracy clean venv run mutation mutation-check
 
-venv: $(STAMP)
+# The pinned requirements and the development tools (requirements-dev.txt: mutmut).
+venv: $(STAMP) $(DEV_STAMP)
 
 $(STAMP): requirements.txt
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --disable-pip-version-check -q -r requirements.txt
+	@touch $@
+
+$(DEV_STAMP): requirements-dev.txt $(STAMP)
+	$(VENV)/bin/pip install --disable-pip-version-check -q -r requirements-dev.txt
 	@touch $@
 
 derive: $(STAMP)
@@ -59,3 +67,12 @@ clean:
 
 accuracy: $(STAMP)
 	$(PY) -m runtime.wang_gui_xu.accuracy
+
+# Mutation testing of the decision modules, group by group (tools/mutation.py GROUPS; scratch
+# copies under build/mutation/).  Fails on a survivor that tests/mutation/equivalent/ does not list.
+#   make mutation GROUPS="normal_form validation"   only these groups
+mutation: $(DEV_STAMP)
+	$(PY) -m tools.mutation run $(GROUPS)
+
+mutation-check: $(DEV_STAMP)
+	$(PY) -m tools.mutation check

@@ -1,0 +1,352 @@
+"""Mutation testing of the decision code (``make mutation``), with mutmut.
+
+A verdict is only as good as the test of its decision.  mutmut plants one small error at a time
+(a flipped comparison, ``and`` for ``or``, a constant + 1, a dropped argument, a changed string)
+into the modules below and runs the tests that call the mutated function; a mutant that no test
+notices "survives".  Every survivor is either killed by a new test or listed, with the reason it
+changes nothing, in ``tests/mutation/equivalent/<group>.md``.
+
+Groups.  Each group is a set of modules and the tests that decide about them (the test selection
+of that group: tests that re-derive the whole paper, such as the freshness test, would kill
+every derive mutant without testing anything and are left out).  Every group runs in its own
+scratch copy of the tree, ``build/mutation/<group>/`` (mutmut writes its mutated tree
+``mutants/`` and its results there), so groups never share a cache.  mutmut records which tests
+call which function ("stats") and runs, per mutant, only those.
+
+Process isolation.  mutmut's default forks every mutant from the process that ran the tests once
+for the stats: a ``functools.lru_cache`` warmed there would hand the mutant the original's
+results (the derive modules cache their SymPy work), so every group uses mutmut's fork server,
+whose workers start from a process that has imported the tests but run none of them.
+
+Commands:
+    python -m tools.mutation run [GROUP ...] [--max-children N] [--mutants GLOB ...] [--keep]
+        run the groups (all by default), print the score per module, write
+        build/mutation/summary.{json,md}; exit 1 if a survivor is not listed as equivalent
+    python -m tools.mutation check
+        (CI, fast, runs no test) every entry of tests/mutation/equivalent/<group>.md names a mutant that
+        still exists, with the same mutated line; exit 1 otherwise
+    python -m tools.mutation list GROUP
+        every mutant of the group's modules with its mutated line (what ``check`` compares)
+
+Why a driver at all: mutmut has one configuration per directory (setup.cfg) and one test
+selection; this file holds the per-module selections and the equivalent list's format, and
+writes the configuration of each group's scratch directory.  Nothing here mutates or runs a test
+itself.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import difflib
+import json
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SCRATCH = ROOT / "build" / "mutation"
+EQUIVALENT = ROOT / "tests" / "mutation" / "equivalent"
+
+
+@dataclasses.dataclass(frozen=True)
+class Group:
+    """Modules mutated together and the tests that decide about them."""
+    name: str
+    modules: tuple
+    tests: tuple
+    why: str
+
+
+#: The decision modules and their tests (issue 20: the verdict, stability and region/criterion
+#: functions of every key, the normaliser's theorem, input validation, the derive modules that
+#: produce the conditions printed in REPORT.md).
+GROUPS = (
+    Group("regular_precessions", ("runtime/regular_precessions/verdict.py",),
+          ("tests/regular_precessions/test_decision_boundaries.py",),
+          "regions, existence and the Kovalev-Savchenko verdict of the three families"),
+    Group("normal_form", ("runtime/normal_form.py",),
+          ("tests/test_normal_form.py", "tests/test_normal_form_boundaries.py"),
+          "the linear step, the resonance list and the Kovalev-Savchenko theorem"),
+    Group("validation", ("runtime/validation.py",),
+          ("tests/test_runtime_validation.py",),
+          "input rules shared by every key"),
+    Group("de_moraes", ("runtime/de_moraes/stability.py",),
+          ("tests/de_moraes/test_decision_boundaries.py",),
+          "the verdict pipeline at a point"),
+    Group("wang_gui_xu", ("runtime/wang_gui_xu/inertia.py", "runtime/wang_gui_xu/orbit.py",
+                          "derive/wang_gui_xu/stability.py", "derive/wang_gui_xu/classical.py"),
+          ("tests/wang_gui_xu/test_decision_boundaries.py",),
+          "the physical region, the existence of the equilibrium radius, criterion (39)-(40) and "
+          "the classical region (45)"),
+    Group("barkin_elipe", ("runtime/barkin_elipe/stationary.py", "derive/barkin_elipe/restricted.py"),
+          ("tests/barkin_elipe/test_decision_boundaries.py",),
+          "existence (roots of h0, their multiplicity), the series rule, condition (20) and the "
+          "restricted tables"),
+    Group("regular_precessions_derived", ("derive/regular_precessions/linear.py",),
+          ("tests/regular_precessions/test_derived_conditions.py",),
+          "the conditions REPORT.md prints for the three families, against independent eigenvalues"),
+)
+GROUP_BY_NAME = {g.name: g for g in GROUPS}
+
+#: mutmut's exit codes (mutmut.stats.status_by_exit_code; anything else is "suspicious")
+STATUS = {1: "killed", 3: "killed", 0: "survived", 5: "no tests", 33: "no tests", 34: "skipped",
+          36: "timeout", 24: "timeout", -24: "timeout", 152: "timeout", 255: "timeout",
+          -11: "segfault", -9: "segfault", 37: "caught by type check", None: "not checked"}
+
+
+# --------------------------------------------------------------------------- the mutants
+
+def module_name(path: str) -> str:
+    return path[:-3].replace("/", ".").replace(".__init__", "")
+
+
+def _configure_mutmut():
+    """mutmut reads its configuration (setup.cfg of the working directory) on first use; the
+    enumeration needs only its defaults (no pattern excluded), read from an empty one."""
+    import tempfile
+    from mutmut import configuration
+    if configuration._config is None:
+        old = os.getcwd()
+        with tempfile.TemporaryDirectory() as tmp:
+            pathlib.Path(tmp, "setup.cfg").write_text("[mutmut]\nsource_paths = .\n")
+            os.chdir(tmp)
+            try:
+                configuration.config()
+            finally:
+                os.chdir(old)
+
+
+def mutants_of(path: str):
+    """[(mutant name, mutated line(s))] of a source file, in mutmut's naming and order: mutmut's
+    own visitor enumerates the mutations, the name is <module>.<mangled function>__mutmut_<k>
+    (k counts within the function, from 1), and the mutated line is what the mutant's unified diff
+    against the original function adds (stripped; several lines joined by " / ")."""
+    import libcst as cst
+    from mutmut.mutation.file_mutation import create_mutations, deep_replace, group_by_top_level_node
+    from mutmut.mutation.trampoline_templates import mangle_function_name
+
+    _configure_mutmut()
+    code = (ROOT / path).read_text()
+    module, mutations, ignored_classes, ignored_functions = create_mutations(path, code)
+    by_function = group_by_top_level_node(mutations)
+    out = []
+    mod = module_name(path)
+
+    def emit(func, class_name):
+        muts = by_function.get(func)
+        if not muts:
+            return
+        mangled = mangle_function_name(name=func.name.value, class_name=class_name) + "__mutmut"
+        original = cst.Module(body=[func]).code.splitlines()
+        for k, mut in enumerate(muts, 1):
+            changed = cst.Module(body=[deep_replace(func, mut.original_node, mut.mutated_node)]).code.splitlines()
+            added = [ln[1:].strip() for ln in difflib.unified_diff(original, changed, lineterm="", n=0)
+                     if ln.startswith("+") and not ln.startswith("+++")]
+            out.append((f"{mod}.{mangled}_{k}", " / ".join(added)))
+
+    for statement in module.body:
+        if isinstance(statement, cst.FunctionDef) and statement.name.value not in ignored_functions:
+            emit(statement, None)
+        elif isinstance(statement, cst.ClassDef) and statement.name.value not in ignored_classes \
+                and isinstance(statement.body, cst.IndentedBlock):
+            for method in statement.body.body:
+                if isinstance(method, cst.FunctionDef):
+                    emit(method, statement.name.value)
+    return out
+
+
+# --------------------------------------------------------------------------- the equivalent list
+
+ENTRY = re.compile(r"^- `(?P<name>[^`]+)` `(?P<line>(?:[^`]|``)*)`\s+(?:--|\u2014)\s+(?P<reason>.+)$")
+
+
+@dataclasses.dataclass(frozen=True)
+class Equivalent:
+    name: str
+    line: str
+    reason: str
+    where: str
+
+
+def read_equivalent(folder=EQUIVALENT):
+    """The entries of tests/mutation/equivalent/<group>.md: lines
+    ``- `<mutant name>` `<mutated line>` -- <why it changes nothing>`` (a backtick inside the
+    mutated line is written twice); other lines are prose."""
+    out = []
+    for path in sorted(folder.glob("*.md")):
+        for i, text in enumerate(path.read_text().splitlines(), 1):
+            if text.startswith("- `"):
+                m = ENTRY.match(text)
+                if not m:
+                    raise SystemExit(f"{path.relative_to(ROOT)}:{i}: not an entry "
+                                     f"(- `name` `mutated line` -- reason): {text}")
+                out.append(Equivalent(m["name"], m["line"].replace("``", "`"), m["reason"].strip(),
+                                      f"{path.relative_to(ROOT)}:{i}"))
+    return out
+
+
+def check(out=sys.stdout) -> int:
+    """Every listed mutant still exists and still makes the listed change (module docstring)."""
+    entries = read_equivalent()
+    known = {}
+    for g in GROUPS:
+        for path in g.modules:
+            if (ROOT / path).exists():
+                known.update(dict(mutants_of(path)))
+    bad = 0
+    seen = set()
+    for e in entries:
+        if e.name in seen:
+            print(f"{e.where}: {e.name} listed twice", file=out)
+            bad += 1
+        seen.add(e.name)
+        if e.name not in known:
+            print(f"{e.where}: {e.name} no longer exists (the code changed: run "
+                  "`make mutation` and list the survivors again)", file=out)
+            bad += 1
+        elif known[e.name] != e.line:
+            print(f"{e.where}: {e.name} now changes `{known[e.name]}`, the list says "
+                  f"`{e.line}` (stale: run `make mutation`)", file=out)
+            bad += 1
+    print(f"tests/mutation/equivalent/: {len(entries)} entries, {bad} stale "
+          f"({len(known)} mutants in the listed modules)", file=out)
+    return 1 if bad else 0
+
+
+# --------------------------------------------------------------------------- running
+
+def _tracked_files():
+    res = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT, check=True,
+                         capture_output=True, text=True)
+    return [p for p in res.stdout.splitlines() if (ROOT / p).is_file()]
+
+
+def _prepare(group: Group, keep: bool) -> pathlib.Path:
+    """build/mutation/<group>/: a copy of the tree (git's files, generated/ included) and the
+    group's setup.cfg.  Without ``keep`` mutmut's previous results there are removed."""
+    work = SCRATCH / group.name
+    if not keep and (work / "mutants").exists():
+        shutil.rmtree(work / "mutants")
+    for rel in _tracked_files():
+        src, dst = ROOT / rel, work / rel
+        if dst.exists() and dst.stat().st_mtime_ns == src.stat().st_mtime_ns and dst.stat().st_size == src.stat().st_size:
+            continue
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(src, dst)
+    top = sorted({p.split("/")[0] for p in group.modules})
+    copy = sorted({p.split("/")[0] for p in _tracked_files() if "/" in p} - set(top) - {"tests"})
+    cfg = ["[mutmut]",
+           "source_paths =", *(f"    {t}/" for t in top),
+           "only_mutate =", *(f"    {m}" for m in group.modules),
+           "also_copy =", *(f"    {c}/" for c in copy),
+           "pytest_add_cli_args_test_selection =", *(f"    {t}" for t in group.tests),
+           "pytest_add_cli_args =", "    -p", "    no:xdist", "    -p", "    no:cacheprovider", "    -q",
+           "process_isolation = forkserver",
+           "forkserver_warmup = collect",
+           "use_git_change_detection = false",
+           ""]
+    (work / "setup.cfg").write_text("\n".join(cfg))
+    return work
+
+
+def _results(work: pathlib.Path, group: Group):
+    """{module path: {mutant name: status}} from mutmut's meta files."""
+    out = {}
+    for path in group.modules:
+        meta = work / "mutants" / (path + ".meta")
+        codes = json.loads(meta.read_text())["exit_code_by_key"] if meta.exists() else {}
+        out[path] = {k: STATUS.get(v, "suspicious") for k, v in codes.items()}
+    return out
+
+
+def run(groups, max_children, mutant_globs, keep, out=sys.stdout) -> int:
+    equivalent = {e.name: e for e in read_equivalent()}
+    summary = {}
+    for g in groups:
+        missing = [t for t in g.tests if not (ROOT / t).exists()]
+        if missing:
+            raise SystemExit(f"group {g.name}: test files missing: {missing}")
+        work = _prepare(g, keep or bool(mutant_globs))
+        t0 = time.time()
+        print(f"mutation: group {g.name} ({', '.join(g.modules)}) with {', '.join(g.tests)}", file=out, flush=True)
+        cmd = [sys.executable, "-c", "import sys; from mutmut.__main__ import cli; sys.exit(cli())", "run",
+               "--max-children", str(max_children), *mutant_globs]
+        env = dict(os.environ, PYTHONHASHSEED="0")
+        log = work / "mutmut.log"
+        with open(log, "w") as fh:
+            rc = subprocess.run(cmd, cwd=work, env=env, stdout=fh, stderr=subprocess.STDOUT).returncode
+        seconds = time.time() - t0
+        res = _results(work, g)
+        if rc != 0 and not any(res.values()):
+            tail = log.read_text()[-3000:]
+            raise SystemExit(f"mutmut failed for group {g.name} (exit {rc}); the end of {log}:\n{tail}")
+        for path, statuses in res.items():
+            counts = {}
+            unlisted = []
+            for name, st in sorted(statuses.items()):
+                if st == "survived" and name in equivalent:
+                    st = "equivalent"
+                elif st in ("survived", "no tests", "suspicious", "not checked"):
+                    unlisted.append((name, st))
+                counts[st] = counts.get(st, 0) + 1
+            summary[path] = dict(group=g.name, seconds=round(seconds, 1), total=len(statuses), counts=counts,
+                                 unlisted=unlisted)
+        print(f"  {seconds:.0f} s", file=out, flush=True)
+    SCRATCH.mkdir(parents=True, exist_ok=True)
+    (SCRATCH / "summary.json").write_text(json.dumps(summary, indent=1, sort_keys=True))
+    lines = ["| module | mutants | killed | timeout | equivalent | not killed | score |", "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    bad = 0
+    for path, s in summary.items():
+        c = s["counts"]
+        killed = c.get("killed", 0) + c.get("caught by type check", 0) + c.get("segfault", 0)
+        timeout = c.get("timeout", 0)
+        eq = c.get("equivalent", 0)
+        left = len(s["unlisted"])
+        bad += left
+        score = (killed + timeout + eq) / s["total"] if s["total"] else 1.0
+        lines.append(f"| `{path}` | {s['total']} | {killed} | {timeout} | {eq} | {left} | {100 * score:.1f} % |")
+    table = "\n".join(lines)
+    (SCRATCH / "summary.md").write_text(table + "\n")
+    print(table, file=out)
+    for path, s in summary.items():
+        if s["unlisted"]:
+            lines_of = dict(mutants_of(path))
+            print(f"not killed in {path} (details: cd build/mutation/{s['group']} && mutmut show NAME):", file=out)
+        for name, st in s["unlisted"]:
+            print(f"  {st}: {name}  `{lines_of.get(name, '?')}`", file=out)
+    print(f"mutation: {bad} mutant(s) neither killed nor listed in tests/mutation/equivalent/<group>.md", file=out)
+    return 1 if bad else 0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m tools.mutation", description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run", help="run mutmut over the groups")
+    r.add_argument("groups", nargs="*", metavar="GROUP", help=f"any of: {', '.join(GROUP_BY_NAME)} (default all)")
+    r.add_argument("--max-children", type=int, default=2)
+    r.add_argument("--mutants", nargs="+", default=[], metavar="GLOB", help="only these mutants (mutmut name globs)")
+    r.add_argument("--keep", action="store_true", help="keep mutmut's earlier results in the scratch copy")
+    sub.add_parser("check", help="the equivalent list names only mutants that exist (CI)")
+    ls_ = sub.add_parser("list", help="the mutants of a group with their mutated lines")
+    ls_.add_argument("group", choices=sorted(GROUP_BY_NAME))
+    args = ap.parse_args(argv)
+    if args.cmd == "check":
+        return check()
+    if args.cmd == "list":
+        for path in GROUP_BY_NAME[args.group].modules:
+            for name, line in mutants_of(path):
+                print(f"{name}\t{line}")
+        return 0
+    unknown = [g for g in args.groups if g not in GROUP_BY_NAME]
+    if unknown:
+        ap.error(f"unknown group(s) {unknown}; choose from {', '.join(GROUP_BY_NAME)}")
+    groups = [GROUP_BY_NAME[g] for g in args.groups] if args.groups else list(GROUPS)
+    return run(groups, args.max_children, args.mutants, args.keep)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
