@@ -107,7 +107,8 @@ def load_python(name: str, *, generated_dir=None):
     """Import ``generated/python/<name>.py`` by file path (importlib) and return the module.
 
     The module is numpy-only; it is registered in ``sys.modules`` as
-    ``generated_kernels.<name>`` (re-imported if the file's sha256 changed).  Raises FileNotFoundError
+    ``generated_kernels.<name>`` (re-imported if the file's sha256 changed; the hash is taken
+    again only when the file's modification time, size or inode changed).  Raises FileNotFoundError
     with a hint (``make derive``) if the file does not exist.
     """
     path = generated_dir_path(generated_dir) / "python" / f"{name}.py"
@@ -115,9 +116,14 @@ def load_python(name: str, *, generated_dir=None):
         raise FileNotFoundError(
             f"generated Python kernel {path} not found; run `make derive` to generate it")
     modname = f"generated_kernels.{name}"
-    digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    st = path.stat()
+    stamp = (str(path), st.st_mtime_ns, st.st_size, st.st_ino)
     old = sys.modules.get(modname)
+    if old is not None and getattr(old, "__generated_stat__", None) == stamp:
+        return old                       # the file is untouched since it was hashed: no re-read
+    digest = hashlib.sha256(path.read_bytes()).hexdigest()
     if old is not None and getattr(old, "__generated_source__", None) == (str(path), digest):
+        old.__generated_stat__ = stamp
         return old
     spec = importlib.util.spec_from_file_location(modname, path)
     module = importlib.util.module_from_spec(spec)
@@ -128,6 +134,7 @@ def load_python(name: str, *, generated_dir=None):
         sys.modules.pop(modname, None)
         raise
     module.__generated_source__ = (str(path), digest)
+    module.__generated_stat__ = stamp
     return module
 
 

@@ -18,7 +18,8 @@ P = Hessian of H at 0, A = J P.  For 2 DOF the characteristic polynomial of the 
 matrix A is lambda^4 + b lambda^2 + c with b = -tr(A^2)/2, c = det A = det P; the eigenvalues
 are +-sqrt(x), x the roots of x^2 + b x + c.  They are computed from these invariants (real
 parts of a simple imaginary pair are then exactly 0, and a Krein collision shows as a small
-|disc|, not as rounding noise of a general eigensolver).  Elliptic case: x1, x2 < 0 distinct,
+|disc|, not as rounding noise of a general eigensolver), and the linear step is decided on the
+invariants too (``linear_kind``; the tolerances below).  Elliptic case: x1, x2 < 0 distinct,
 lambda = +-i omega_k, and the modes are ordered omega1 >= omega2.
 
 For each omega the eigenvector v = a + i b of i omega (null vector of A - i omega I, by SVD)
@@ -75,8 +76,12 @@ k1 alpha1 + k2 alpha2 != 0 for 0 < |k1| + |k2| <= 4, (3) D0 != 0.  ``kovalev_sav
 returns stable = True when all hold, False when A has an eigenvalue with a non-zero real part
 (linear instability), None when the theorem is silent (zero or double frequency, a resonance
 of order <= 4, or D0 = 0 within tolerance).  Tolerances (``tol``, relative, default 1e-8):
-|Re lambda| > tol max|lambda| is unstable; omega2 <= tol omega1 (zero) and
-omega1 - omega2 <= tol omega1 (double) are degenerate; (k1, k2) is a resonance when
+the linear step decides on the invariants b, c of the characteristic polynomial
+lambda^4 + b lambda^2 + c (``linear_kind``): with S = b^2 + |c| and d = b^2 - 4c, a zero
+frequency is |c| <= tol S, a double one |d| <= tol S (degenerate), c < -tol S or d < -tol S is
+unstable (bands in the invariants, where rounding is a few u S, not in the frequencies, which
+are ill-conditioned at a double root of the characteristic polynomial: the band tol S in d is
+a band ~ sqrt(tol) in (omega1 - omega2)/omega1); (k1, k2) is a resonance when
 |k1 alpha1 + k2 alpha2| <= tol omega1; D0 is zero when |D0| <= tol * S with
 S = max(|beta11| alpha2^2 + 2 |beta12 alpha1 alpha2| + |beta22| alpha1^2,
         omega1^2 (max|h4| + max|h3|^2 / min|divisor3|)),
@@ -96,14 +101,17 @@ import numpy as np
 from common import lie_series as ls
 from .validation import InputError
 
-__all__ = ["J", "KovalevSavchenko", "LinearNormalForm", "BirkhoffNormalForm",
-           "check_taylor", "hessian", "linear_normal_form", "birkhoff", "normal_form",
-           "kovalev_savchenko", "resonances"]
+__all__ = ["J", "KS_ORDER", "KovalevSavchenko", "LinearNormalForm", "BirkhoffNormalForm",
+           "check_taylor", "hessian", "invariants", "linear_normal_form", "birkhoff", "normal_form",
+           "kovalev_savchenko", "resonances", "resonance_vectors", "resonant_mask", "LINEAR_KINDS",
+           "linear_kind", "is_zero_frequency", "is_double", "definite_sign", "d0_terms", "d0_is_zero"]
 
 J = np.array([[0.0, 1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0],
               [0.0, 0.0, 0.0, 1.0], [0.0, 0.0, -1.0, 0.0]])
 _NVARS = 4
 _DEFAULT_TOL = 1e-8
+#: the order up to which condition 2 of the Kovalev-Savchenko theorem excludes resonances
+KS_ORDER = 4
 
 
 # --------------------------------------------------------------------------- input
@@ -190,6 +198,125 @@ def hessian(taylor) -> np.ndarray:
     return P
 
 
+# --------------------------------------------------------------------------- the rules
+# Each decision of the linear step and of the theorem is one function here, vectorised over numpy
+# arrays (scalars in, numpy scalars out), so that the scalar pipeline below and the vectorised maps
+# of the papers (runtime/regular_precessions/verdict.py) decide with the same rule and tolerance.
+
+#: codes of ``linear_kind``
+LINEAR_KINDS = ("unstable", "degenerate", "elliptic")
+
+
+def _quadratic_roots(b, c):
+    """The roots x1, x2 of x^2 + b x + c (complex arrays), by the stable quadratic formula: x1 the
+    root of larger modulus, x2 = c / x1 (the square of the frequencies are -x)."""
+    b, c = np.asarray(b, dtype=float), np.asarray(c, dtype=float)
+    sq = np.sqrt((b * b - 4.0 * c).astype(complex))
+    big = -0.5 * (b + np.where(b >= 0, sq, -sq))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x2 = np.where(big != 0, c / np.where(big != 0, big, 1.0), -b - big)
+    return big, x2
+
+
+def linear_kind(b, c, tol=_DEFAULT_TOL):
+    """The linear step's classification from the invariants of lambda^4 + b lambda^2 + c (the
+    characteristic polynomial of J P, module docstring): (kind, omega1, omega2) with kind an
+    index into LINEAR_KINDS and omega1 >= omega2 the moduli of the imaginary parts of the
+    eigenvalues (the square roots of -x, x the roots of x^2 + b x + c).
+
+    The bands are relative to S = b^2 + |c| in the invariants themselves, c and the discriminant
+    d = b^2 - 4c, not in the frequencies: a zero frequency (c = 0) and a double one (d = 0) are
+    double roots of the characteristic polynomial, where the frequencies are ill-conditioned
+    (omega1 - omega2 ~ sqrt(d)/b: an error u b^2 in d, the rounding of b and c, is an error
+    sqrt(u) ~ 1.5e-8 in omega1 - omega2, larger than a band 1e-8 in the frequencies), while c and
+    d are known to a few u S.  Hence, with tol >> u:
+
+    elliptic    b > 0, c > tol S and d > tol S: simple imaginary eigenvalues +-i omega1, +-i omega2
+                (then omega2/omega1 and (omega1 - omega2)/omega1 exceed ~ sqrt(tol) / 2);
+    degenerate  otherwise, if b > 0, |c| <= tol S or |d| <= tol S, and neither c nor d is below
+                -tol S: a zero or a double frequency to within the band, the others imaginary
+                (and H2 = 0, b = c = 0);
+    unstable    everything else: c < -tol S (a real pair), d < -tol S (a complex quadruple, the
+                Krein collision passed), or b <= 0 (real eigenvalues); NaN in b or c."""
+    b, c = np.asarray(b, dtype=float), np.asarray(c, dtype=float)
+    x1, x2 = _quadratic_roots(b, c)
+    l1, l2 = np.sqrt(x1), np.sqrt(x2)
+    w1, w2 = np.maximum(np.abs(l1.imag), np.abs(l2.imag)), np.minimum(np.abs(l1.imag), np.abs(l2.imag))
+    S = b * b + np.abs(c)
+    d = b * b - 4.0 * c
+    with np.errstate(invalid="ignore"):
+        band = tol * S
+        elliptic = (b > 0) & (c > band) & (d > band)
+        degenerate = ((b > 0) & (is_zero_frequency(b, c, tol) | (np.abs(d) <= band)) & (c >= -band) & (d >= -band)) \
+            | ((b == 0) & (c == 0))
+    kind = np.where(elliptic, 2, np.where(degenerate, 1, 0))
+    return kind, w1, w2
+
+
+def is_zero_frequency(b, c, tol=_DEFAULT_TOL):
+    """|c| <= tol (b^2 + |c|): the band of a zero frequency (``linear_kind``); where the linear step
+    is degenerate and this is False, the frequency is double."""
+    b, c = np.asarray(b, dtype=float), np.asarray(c, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return np.abs(c) <= tol * (b * b + np.abs(c))
+
+
+def is_double(omega1, omega2, tol=_DEFAULT_TOL):
+    """omega1 - omega2 <= tol omega1 (omega1 >= omega2): a double frequency, the 1:1 resonance."""
+    with np.errstate(invalid="ignore"):
+        return np.abs(np.asarray(omega1) - np.asarray(omega2)) <= tol * np.asarray(omega1)
+
+
+def resonance_vectors(max_order):
+    """(k1, k2) with 0 < |k1| + |k2| <= max_order, one of each pair +-k (the first non-zero entry
+    positive), ordered by |k1| + |k2|, then by k1, then k2 descending: the resonances condition 2
+    of the theorem excludes for max_order = KS_ORDER."""
+    if isinstance(max_order, bool) or not isinstance(max_order, numbers.Integral) or max_order < 1:
+        raise InputError(f"max_order must be an integer >= 1, got {max_order!r}")
+    out = []
+    for order in range(1, max_order + 1):
+        for k1 in range(0, order + 1):
+            k2a = order - k1
+            for k2 in sorted({k2a, -k2a}, reverse=True):
+                if not (k1 == 0 and k2 <= 0):
+                    out.append((k1, k2))
+    return out
+
+
+def resonant_mask(alpha1, alpha2, max_order, tol=_DEFAULT_TOL):
+    """Boolean array (..., len(resonance_vectors(max_order))): for each (k1, k2) of
+    ``resonance_vectors``, |k1 alpha1 + k2 alpha2| <= tol max(|alpha1|, |alpha2|) -- the
+    resonance test of condition 2, vectorised over points and resonances."""
+    a1, a2 = np.asarray(alpha1, dtype=float)[..., None], np.asarray(alpha2, dtype=float)[..., None]
+    k = np.array(resonance_vectors(max_order), dtype=float)
+    with np.errstate(invalid="ignore"):
+        return np.abs(k[:, 0] * a1 + k[:, 1] * a2) <= tol * np.maximum(np.abs(a1), np.abs(a2))
+
+
+def definite_sign(minors):
+    """+1 (-1) where the symmetric matrix with leading principal minors m1..mn is positive
+    (negative) definite, 0 elsewhere (Sylvester: all m_k > 0; (-1)^k m_k > 0).  ``minors``: a
+    sequence of arrays."""
+    ms = [np.asarray(m, dtype=float) for m in minors]
+    with np.errstate(invalid="ignore"):
+        pos = np.logical_and.reduce([m > 0 for m in ms])
+        neg = np.logical_and.reduce([(m < 0) if k % 2 == 0 else (m > 0) for k, m in enumerate(ms)])
+    return np.where(pos, 1, np.where(neg, -1, 0))
+
+
+def d0_terms(beta11, beta12, beta22, alpha1, alpha2):
+    """|beta11| alpha2^2 + 2 |beta12 alpha1 alpha2| + |beta22| alpha1^2: the size of the terms
+    D0 is formed from (the scale of the D0 = 0 test)."""
+    a1, a2 = np.asarray(alpha1, dtype=float), np.asarray(alpha2, dtype=float)
+    return np.abs(beta11) * a2 ** 2 + 2.0 * np.abs(beta12 * a1 * a2) + np.abs(beta22) * a1 ** 2
+
+
+def d0_is_zero(D0, scale, tol=_DEFAULT_TOL):
+    """not |D0| > tol * scale: condition 3 fails (NaN counts as zero: not decided)."""
+    with np.errstate(invalid="ignore"):
+        return ~(np.abs(D0) > tol * np.asarray(scale))
+
+
 # --------------------------------------------------------------------------- linear step
 
 @dataclass(frozen=True)
@@ -210,16 +337,14 @@ class LinearNormalForm:
     residual: Optional[float] = None
 
 
-def _eigenvalues(P: np.ndarray) -> Tuple[complex, ...]:
+def invariants(P: np.ndarray):
+    """(b, c) of lambda^4 + b lambda^2 + c = det(lambda - J P): b = -tr(A^2)/2, c = det P."""
     A = J @ P
-    b = -0.5 * float(np.trace(A @ A))
-    c = float(np.linalg.det(P))          # det J = 1
-    disc = complex(b * b - 4.0 * c)
-    sq = np.sqrt(disc)
-    # stable quadratic formula for x^2 + b x + c = 0
-    big = -0.5 * (b + (sq if b >= 0 else -sq))
-    x1 = complex(big)
-    x2 = complex(c / big) if big != 0 else complex(-b - big)
+    return -0.5 * float(np.trace(A @ A)), float(np.linalg.det(P))          # det J = 1
+
+
+def _eigenvalues(P: np.ndarray) -> Tuple[complex, ...]:
+    x1, x2 = (complex(x) for x in _quadratic_roots(*invariants(P)))
     lams = []
     for x in (x1, x2):
         r = complex(np.sqrt(x))
@@ -262,22 +387,19 @@ def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:
     docstring).  ``P`` is the 4x4 real symmetric Hessian."""
     P = _check_hessian(P)
     lams = _eigenvalues(P)
-    scale = max(abs(l) for l in lams)
-    if scale == 0.0:
-        return LinearNormalForm("degenerate", "zero frequencies (H2 = 0)", lams)
-    worst = max(lams, key=lambda l: abs(l.real))
-    if abs(worst.real) > tol * scale:
+    b, c = invariants(P)
+    kind, w1, w2 = (k.item() for k in linear_kind(b, c, tol))
+    if LINEAR_KINDS[kind] == "unstable":
+        worst = max(lams, key=lambda l: abs(l.real))
         return LinearNormalForm(
             "unstable", f"linearly unstable: eigenvalue {_num(worst)} of J*Hessian has a "
             f"non-zero real part ({_num(worst.real)})", lams)
-    om = sorted([abs(l.imag) for l in lams[0::2]], reverse=True)
-    w1, w2 = om
-    if w2 <= tol * w1:
-        return LinearNormalForm("degenerate", f"zero frequency: omega2 = {_num(w2)}", lams,
-                                omega=(w1, w2))
-    if w1 - w2 <= tol * w1:
-        return LinearNormalForm("degenerate", f"double frequency: omega1 = {_num(w1)}, "
-                                f"omega2 = {_num(w2)}", lams, omega=(w1, w2))
+    if LINEAR_KINDS[kind] == "degenerate":
+        if w1 == 0.0:
+            return LinearNormalForm("degenerate", "zero frequencies (H2 = 0)", lams)
+        why = (f"zero frequency: omega2 = {_num(w2)}" if is_zero_frequency(b, c, tol) else
+               f"double frequency: omega1 = {_num(w1)}, omega2 = {_num(w2)}")
+        return LinearNormalForm("degenerate", why, lams, omega=(w1, w2))
     A = J @ P
     cols, signs = [], []
     for w in (w1, w2):
@@ -316,28 +438,16 @@ def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:
 
 
 def resonances(alpha, max_order: int, tol: float = _DEFAULT_TOL) -> List[Tuple[int, int]]:
-    """(k1, k2) with 0 < |k1| + |k2| <= max_order, first non-zero entry positive (one of each
-    pair +-k), and |k1 alpha1 + k2 alpha2| <= tol max|alpha|; ordered by |k1| + |k2|.
-    InputError for non-finite or zero alpha and max_order < 1."""
+    """The (k1, k2) of ``resonance_vectors(max_order)`` that ``resonant_mask`` marks: 0 < |k1| + |k2| <= max_order, first non-zero entry positive (one of each pair +-k),
+    |k1 alpha1 + k2 alpha2| <= tol max|alpha|; ordered by |k1| + |k2|.  InputError for non-finite
+    or zero alpha and max_order < 1."""
     try:
         a1, a2 = (float(a) for a in alpha)
     except (TypeError, ValueError):
         raise InputError(f"alpha must be two real numbers, got {alpha!r}") from None
     if not (math.isfinite(a1) and math.isfinite(a2)) or (a1 == 0.0 and a2 == 0.0):
         raise InputError(f"alpha must be finite and not both zero, got ({_plain(a1)}, {_plain(a2)})")
-    if isinstance(max_order, bool) or not isinstance(max_order, numbers.Integral) or max_order < 1:
-        raise InputError(f"max_order must be an integer >= 1, got {max_order!r}")
-    scale = max(abs(a1), abs(a2))
-    out = []
-    for order in range(1, max_order + 1):
-        for k1 in range(0, order + 1):
-            k2a = order - k1
-            for k2 in sorted({k2a, -k2a}, reverse=True):
-                if k1 == 0 and k2 <= 0:
-                    continue
-                if abs(k1 * a1 + k2 * a2) <= tol * scale:
-                    out.append((k1, k2))
-    return out
+    return [k for k, hit in zip(resonance_vectors(max_order), resonant_mask(a1, a2, max_order, tol)) if hit]
 
 
 # --------------------------------------------------------------------------- nonlinear step
@@ -489,7 +599,7 @@ def kovalev_savchenko(taylor, order: int = 4, tol: float = _DEFAULT_TOL) -> Kova
         return KovalevSavchenko(None, f"condition 1 fails: {lin.reason}", lin.eigenvalues,
                                 frequencies=lin.omega)
     alpha = lin.alpha
-    res4 = resonances(alpha, 4, tol)
+    res4 = resonances(alpha, KS_ORDER, tol)
     common = dict(eigenvalues=lin.eigenvalues, frequencies=lin.omega, signs=lin.signs,
                   alpha=alpha, resonances=res4)
     if any(abs(k1) + abs(k2) <= 3 for k1, k2 in res4):
@@ -507,7 +617,7 @@ def kovalev_savchenko(taylor, order: int = 4, tol: float = _DEFAULT_TOL) -> Kova
         return KovalevSavchenko(None, f"condition 2 fails: resonance(s) {res4} of order "
                                 "4", normal_form6=_nf6(tay, lin, tol), **common)
     scale = _d0_scale(bnf, beta, alpha)
-    if abs(D0) <= tol * scale:
+    if d0_is_zero(D0, scale, tol):
         return KovalevSavchenko(None, f"condition 3 fails: D0 = {_num(D0)} is zero within "
                                 f"tolerance ({tol:g} x {_num(scale)})",
                                 normal_form6=_nf6(tay, lin, tol), **common)
@@ -538,7 +648,7 @@ def _energy_verdict(tay, P, sign, order, tol) -> KovalevSavchenko:
     lams = _eigenvalues(P)
     w1, w2 = sorted([abs(l.imag) for l in lams[0::2]], reverse=True)
     alpha = (sign * w1, sign * w2)
-    res4 = resonances(alpha, 4, tol)
+    res4 = resonances(alpha, KS_ORDER, tol)
     reason = (f"energy: H2 is {'positive' if sign > 0 else 'negative'} definite, a Lyapunov function "
               "(Dirichlet): stable whatever the resonances"
               + (f" (resonances {res4} listed)" if res4 else ""))
@@ -564,8 +674,7 @@ def _nf6(tay, lin, tol):
 
 def _d0_scale(bnf: BirkhoffNormalForm, beta, alpha) -> float:
     (b11, b12), (_, b22) = beta
-    a1, a2 = alpha
-    terms = abs(b11) * a2 ** 2 + 2.0 * abs(b12 * a1 * a2) + abs(b22) * a1 ** 2
+    terms = float(d0_terms(b11, b12, b22, *alpha))
     h3 = [abs(c) for e, c in bnf.H_complex.items() if sum(e) == 3]
     h4 = [abs(c) for e, c in bnf.H_complex.items() if sum(e) == 4]
     lambdas = bnf.lie.lambdas

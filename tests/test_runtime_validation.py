@@ -81,6 +81,7 @@ CASES = [
     (normal_form.linear_normal_form, dict(P=np.full((4, 4), np.nan)), "P[0, 0]", "nan"),
     (normal_form.resonances, dict(alpha=(np.nan, 1.0), max_order=4), "alpha", "nan"),
     (normal_form.resonances, dict(alpha=(1.0, 0.3), max_order=0), "max_order", "0"),
+    (normal_form.resonance_vectors, dict(max_order=0), "max_order", "0"),
 ]
 
 MODULES = (V, WI, WO, WM, WC, BE, BB, DS, DEQ, DST, normal_form, R3B)
@@ -102,6 +103,17 @@ NOT_WALKED = {
     DST.available_order: "no input",
     normal_form.KovalevSavchenko: "result container", normal_form.LinearNormalForm: "result container",
     normal_form.BirkhoffNormalForm: "result container",
+    # the rules the scalar pipeline and the vectorised maps share: array functions whose NaN
+    # inputs give the documented NaN decision (unstable, undecided, not definite), tested at
+    # their edges in tests/test_normal_form_boundaries.py
+    normal_form.linear_kind: "rule on arrays (NaN: unstable)",
+    normal_form.is_zero_frequency: "rule on arrays (NaN: False)",
+    normal_form.is_double: "rule on arrays (NaN: False)",
+    normal_form.resonant_mask: "rule on arrays (NaN: False)",
+    normal_form.definite_sign: "rule on arrays (NaN: 0, not definite)",
+    normal_form.d0_terms: "rule on arrays (NaN propagates)",
+    normal_form.d0_is_zero: "rule on arrays (NaN: zero, undecided)",
+    normal_form.invariants: "b, c of a Hessian that linear_normal_form has validated (NaN propagates)",
 }
 
 

@@ -26,8 +26,7 @@ from . import taylor
 J = sp.Matrix([[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1], [0, 0, -1, 0]])
 
 
-@functools.lru_cache(maxsize=None)
-def invariants(family, chart="r"):
+def _invariants(family, chart="r"):
     """(b, c): lambda^4 + b lambda^2 + c = det(lambda - J P)."""
     P = taylor.hessian(family, chart)
     A = J * P
@@ -37,6 +36,10 @@ def invariants(family, chart="r"):
     if sp.expand((lam * sp.eye(4) - A).det() - (lam ** 4 + b * lam ** 2 + c)) != 0:
         raise AssertionError(f"{family}: the characteristic polynomial is not lambda^4 + b lambda^2 + c")
     return b, c
+
+
+#: cached (the function itself is undecorated, so that mutation testing reaches its body)
+invariants = functools.lru_cache(maxsize=None)(_invariants)
 
 
 def conditions(family, chart="r"):

@@ -23,6 +23,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .. import normal_form as nf
 from ..normal_form import kovalev_savchenko
 from ..validation import InputError
 from .equilibria import check_point, equations
@@ -82,8 +83,10 @@ def taylor_coefficients(sat: Satellite, L1, L2, L3, l2, l3, order=4):
 @dataclasses.dataclass(frozen=True)
 class PointVerdict:
     """The verdict at one point.  ``residual``: the scaled equilibrium residual there;
-    ``linear_eigenvalues`` of J P [rad/s]; ``linearly_stable``: all purely imaginary (and
-    simple); ``ks``: the runtime.normal_form.KovalevSavchenko result (nondimensional), with
+    ``linear_eigenvalues`` of J P [rad/s]; ``linearly_stable``: all purely imaginary, decided by
+    runtime.normal_form.linear_kind on the invariants of J P (the rule of the Kovalev-Savchenko
+    test: "elliptic", or "degenerate" -- a zero or double frequency within its band, still on the
+    imaginary axis); ``ks``: the runtime.normal_form.KovalevSavchenko result (nondimensional), with
     ``frequencies`` [rad/s], ``D0`` (nondimensional, units of n^-1 ... see the module docstring)."""
     point: tuple
     residual: float
@@ -126,10 +129,9 @@ def analyse_point(sat: Satellite, L1, L2, L3, l2, l3, *, order=4, require_equili
                 P[idx[0], idx[0]] = 2 * c
             else:
                 P[idx[0], idx[1]] = P[idx[1], idx[0]] = c
-    J = np.array([[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1], [0, 0, -1, 0]], dtype=float)
-    eig = np.linalg.eigvals(J @ P) * n
-    scale = max(np.max(np.abs(eig)), 1e-300)
-    lin_stable = bool(np.all(np.abs(eig.real) <= tol * scale))
+    eig = np.linalg.eigvals(nf.J @ P) * n
+    kind = int(nf.linear_kind(*nf.invariants(P), tol)[0])
+    lin_stable = nf.LINEAR_KINDS[kind] != "unstable"
     ks = kovalev_savchenko(taylor, order=min(order, 4), tol=tol)
     freqs = tuple(w * n for w in ks.frequencies) if ks.frequencies is not None else None
     return PointVerdict(point=(L1, L2, L3, l2, l3), residual=res, linear_eigenvalues=tuple(complex(x) for x in eig),

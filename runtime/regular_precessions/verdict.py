@@ -12,18 +12,27 @@ Families (derive/regular_precessions/families.py):
 The mirror images (s_t or s_r of the other sign) have the same verdict (the orbital frame's
 reflections e_t -> -e_t, e_r -> -e_r leave the problem invariant).
 
-Regions and verdicts, per point, from the generated kernel <family>_normal_form:
+Regions and verdicts, per point, from the generated kernel <family>_normal_form, decided by the
+rules of runtime.normal_form (``linear_kind``, ``definite_sign``, ``resonance_vectors``,
+``resonant_mask``, ``is_double``, ``d0_terms``, ``d0_is_zero``: the same functions and tolerances as
+``kovalev_savchenko``, in the same order):
   "none"        the family does not exist there                     stable = None
-  "unstable"    not (b > 0, c > 0, b^2 > 4c): an eigenvalue with    stable = False
-                non-zero real part (c = 0 or b^2 = 4c: a zero or double frequency, degenerate,
-                reported as "unstable" only if also unstable, else undecided)
-  "energy"      linearly stable and the Hessian definite: H2 is a   stable = True
-                Lyapunov function (Dirichlet), whatever the resonances
-  "gyroscopic"  linearly stable, Hessian indefinite: Kovalev-Savchenko
+  "energy"      the Hessian P is definite (Sylvester on the kernel's  stable = True
+                leading minors m1..m4): H2 is a Lyapunov function (Dirichlet), whatever the
+                resonances (those of order <= 4, the 1:1 included, are listed)
+  "unstable"    P indefinite and an eigenvalue of J P with a non-     stable = False
+                zero real part beyond ``tol`` (linear_kind "unstable": c < 0, b^2 < 4c or b <= 0);
+                convention: P indefinite and a zero or double frequency to within ``tol``
+                (linear_kind "degenerate": c = 0 or b^2 = 4c, the boundaries of the linearly
+                stable set) is also in this region, with stable = None (undecided, "degenerate")
+  "gyroscopic"  P indefinite, simple imaginary eigenvalues (linear_kind "elliptic"):
+                Kovalev-Savchenko
                   stable = True  without resonance of order <= 4 and with D0 != 0;
                   stable = None  (undecided) on a resonance k1 alpha1 + k2 alpha2 = 0,
-                                 |k1| + |k2| <= 4 (within ``tol`` omega1), or D0 = 0 (within
-                                 tol x the size of its terms), or a double frequency.
+                                 0 < |k1| + |k2| <= 4 (within ``tol`` omega1), or D0 = 0 (within
+                                 tol x the size of its terms, ``d0_terms``).
+On the existence edge |cos theta0| = 1 the conical and hyperboloidal families reach the
+cylindrical one; there, and beyond, they do not exist ("none").
 """
 from __future__ import annotations
 
@@ -33,8 +42,8 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 
+from .. import normal_form as nf
 from ..loader import load_python
-from ..normal_form import resonances as _resonances
 from ..validation import InputError, real_scalar
 
 FAMILIES = ("cylindrical", "conical", "hyperboloidal")
@@ -95,7 +104,17 @@ def kernel_data(family, alpha, beta, backend="python"):
     """The outputs of <family>_normal_form at (alpha, beta) (arrays, NaN where the family does
     not exist or the linear part is not elliptic), as a dict of FIELDS."""
     family = check_family(family)
-    alpha, beta = np.broadcast_arrays(np.asarray(check_alpha(alpha), dtype=float), np.asarray(check_beta(beta), dtype=float))
+    alpha, beta = check_alpha(alpha), check_beta(beta)
+    if backend == "python" and isinstance(alpha, float) and isinstance(beta, float):
+        # one point: the generated module's plain-float path (its results equal the array path's,
+        # README "numpy"), about 50 times faster than the array path for one point
+        if not exists(family, alpha, beta):
+            return {f: np.float64(np.nan) for f in FIELDS}
+        x = beta if family == "cylindrical" else math.acos(float(cos_theta0(family, alpha, beta)))
+        with np.errstate(all="ignore"):
+            out = getattr(_rp(), f"{family}_normal_form")(alpha, x)
+        return {f: np.float64(v) for f, v in zip(FIELDS, out)}
+    alpha, beta = np.broadcast_arrays(np.asarray(alpha, dtype=float), np.asarray(beta, dtype=float))
     x = beta if family == "cylindrical" else np.arccos(np.clip(cos_theta0(family, alpha, beta), -1.0, 1.0))
     ok = exists(family, alpha, beta)
     ok = np.asarray(ok) & np.ones(alpha.shape, bool)
@@ -111,37 +130,44 @@ def kernel_data(family, alpha, beta, backend="python"):
     return {f: out[..., k] for k, f in enumerate(FIELDS)}
 
 
-def classify(data, tol=DEFAULT_TOL):
-    """(region index into REGIONS, stable code: 1 True, 0 False, -1 None (undecided)) arrays from
-    kernel_data (vectorised; the module docstring's rules)."""
+def conditions(data, tol=DEFAULT_TOL):
+    """The conditions the rules decide with, at every point of kernel_data (arrays; module
+    docstring): ``exists``, ``kind`` (runtime.normal_form.linear_kind: index into LINEAR_KINDS),
+    ``definite`` (Sylvester on the minors), ``alpha1``, ``alpha2`` (sign_k omega_k),
+    ``resonant`` (some resonance of order <= KS_ORDER), ``double``, ``d0zero``, and the
+    frequencies ``w1``, ``w2`` of the linear step (finite where the kernel's are NaN: at a double
+    or zero frequency)."""
     b, c = data["b"], data["c"]
-    m1, m2, m3, m4 = data["m1"], data["m2"], data["m3"], data["m4"]
-    with np.errstate(invalid="ignore"):
-        none = np.isnan(b)
-        disc = b * b - 4.0 * c
-        lin_stable = (b > 0) & (c > 0) & (disc > 0)
-        degenerate = ~none & ~lin_stable & (b > 0) & (c >= 0) & (disc >= 0)     # c = 0 or b^2 = 4c
-        definite = ((m1 > 0) & (m2 > 0) & (m3 > 0) & (m4 > 0)) | ((m1 < 0) & (m2 > 0) & (m3 < 0) & (m4 > 0))
-        energy = lin_stable & definite
-        gyro = lin_stable & ~definite
-        region = np.where(none, 0, np.where(energy, 2, np.where(gyro, 3, 1)))
-        w1, w2 = data["omega1"], data["omega2"]
-        a1, a2 = data["sign1"] * w1, data["sign2"] * w2
-        res = np.zeros(b.shape, bool)
-        for k1, k2 in _KS_RESONANCES:
-            res |= np.abs(k1 * a1 + k2 * a2) <= tol * w1
-        double = np.abs(w1 - w2) <= tol * w1
-        b11, b12, b22, D0 = data["beta11"], data["beta12"], data["beta22"], data["D0"]
-        scale = np.abs(b11) * a2 ** 2 + 2 * np.abs(b12 * a1 * a2) + np.abs(b22) * a1 ** 2
-        d0zero = ~(np.abs(D0) > tol * scale)
-        ks_ok = gyro & ~res & ~double & ~d0zero
-        stable = np.where(none, -1, np.where(energy | ks_ok, 1, np.where(gyro | degenerate, -1, 0)))
+    kind, lw1, lw2 = nf.linear_kind(b, c, tol)
+    w1, w2 = data["omega1"], data["omega2"]
+    a1, a2 = data["sign1"] * w1, data["sign2"] * w2
+    resonant = np.any(nf.resonant_mask(a1, a2, nf.KS_ORDER, tol), axis=-1)
+    terms = nf.d0_terms(data["beta11"], data["beta12"], data["beta22"], a1, a2)
+    return dict(exists=~np.isnan(b), kind=kind, w1=lw1, w2=lw2,
+                definite=nf.definite_sign((data["m1"], data["m2"], data["m3"], data["m4"])) != 0,
+                alpha1=a1, alpha2=a2, resonant=resonant, double=nf.is_double(w1, w2, tol),
+                d0zero=nf.d0_is_zero(data["D0"], terms, tol))
+
+
+def decide(cond):
+    """(region index into REGIONS, stable code: 1 True, 0 False, -1 None (undecided)) from
+    ``conditions`` (module docstring; the order of runtime.normal_form.kovalev_savchenko: the
+    energy first, then the linear step, then conditions 2 and 3)."""
+    exists, kind, definite = cond["exists"], cond["kind"], cond["definite"]
+    elliptic = kind == nf.LINEAR_KINDS.index("elliptic")
+    degenerate = kind == nf.LINEAR_KINDS.index("degenerate")
+    energy = exists & definite
+    gyro = exists & ~definite & elliptic
+    ks_ok = gyro & ~cond["resonant"] & ~cond["double"] & ~cond["d0zero"]
+    region = np.where(~exists, 0, np.where(energy, 2, np.where(gyro, 3, 1)))
+    undecided = ~exists | (gyro & ~ks_ok) | (exists & ~definite & degenerate)
+    stable = np.where(energy | ks_ok, 1, np.where(undecided, -1, 0))
     return region, stable
 
 
-#: (k1, k2), 0 < |k1| + |k2| <= 4, one of each pair +-k: the resonances of condition 2
-_KS_RESONANCES = [(k1, k2) for order in range(1, 5) for k1 in range(0, order + 1)
-                  for k2 in sorted({order - k1, -(order - k1)}, reverse=True) if not (k1 == 0 and k2 <= 0)]
+def classify(data, tol=DEFAULT_TOL):
+    """(region, stable code) arrays from kernel_data: ``decide(conditions(data, tol))``."""
+    return decide(conditions(data, tol))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -172,32 +198,42 @@ def _num(v):
 
 
 def verdict(family, alpha, beta, tol=DEFAULT_TOL, backend="python") -> Verdict:
-    """The verdict at one point (module docstring), with its reason."""
+    """The verdict at one point (module docstring), with its reason: ``decide`` on the point's
+    ``conditions`` (the rules of the maps), the reason from the same conditions."""
     family = check_family(family)
     alpha, beta = real_scalar("alpha", alpha), real_scalar("beta", beta)
     check_alpha(alpha)
     d = {k: float(v) for k, v in kernel_data(family, alpha, beta, backend).items()}
-    region, stable = (int(x) for x in classify({k: np.asarray(v) for k, v in d.items()}, tol))
+    cond = conditions({k: np.asarray(v) for k, v in d.items()}, tol)
+    region, stable = (int(x) for x in decide(cond))
     ct = float(cos_theta0(family, alpha, beta))
     minors = (d["m1"], d["m2"], d["m3"], d["m4"])
     if region == 0:
         rel = {"conical": "|alpha beta| < 1", "hyperboloidal": "|alpha beta| < |4 - 3 alpha|"}[family]
         return Verdict(family, alpha, beta, "none", None, f"the {family} precession does not exist here: it needs "
                        f"{rel} (cos theta0 = {_num(ct)})", ct, None, None, None, None, [], d["b"], d["c"], minors)
-    disc = d["b"] ** 2 - 4 * d["c"]
     if region == 1:
-        why = ("c = det P < 0: a real pair of eigenvalues" if d["c"] < 0 else
-               "b^2 < 4c: a complex quadruple of eigenvalues (Krein collision passed)" if disc < 0 else
-               "b <= 0: the squared frequencies are not positive")
+        disc = d["b"] ** 2 - 4 * d["c"]
         if stable == -1:
-            why = ("a zero frequency (c = 0)" if d["c"] == 0 else "a double frequency (b^2 = 4c)") + ": degenerate"
-        return Verdict(family, alpha, beta, "unstable", False if stable == 0 else None,
-                       f"linearly unstable: {why} (b = {_num(d['b'])}, c = {_num(d['c'])})" if stable == 0 else why,
+            why = ("a zero frequency (c = 0 within tolerance)" if nf.is_zero_frequency(d["b"], d["c"], tol) else
+                   "a double frequency (b^2 = 4c within tolerance)") + ": degenerate"
+        else:
+            why = ("linearly unstable: " + ("c = det P < 0: a real pair of eigenvalues" if d["c"] < 0 else
+                                            "b^2 < 4c: a complex quadruple of eigenvalues (Krein collision passed)"
+                                            if disc < 0 else "b <= 0: the squared frequencies are not positive")
+                   + f" (b = {_num(d['b'])}, c = {_num(d['c'])})")
+        return Verdict(family, alpha, beta, "unstable", False if stable == 0 else None, why,
                        ct, None, None, None, None, [], d["b"], d["c"], minors)
     w = (d["omega1"], d["omega2"])
-    s = (int(d["sign1"]), int(d["sign2"]))
-    alphas = (s[0] * w[0], s[1] * w[1])
-    res = _resonances(alphas, 4, tol)
+    s = (int(d["sign1"]), int(d["sign2"])) if math.isfinite(d["sign1"] + d["sign2"]) else None
+    alphas = (float(cond["alpha1"]), float(cond["alpha2"]))
+    if not all(math.isfinite(x) for x in w + alphas):
+        # energy region at a double frequency: the kernel's formulas are not defined there, the
+        # linear step's frequencies are; both modes have the energy's sign
+        sign = int(nf.definite_sign(minors))
+        w = (float(cond["w1"]), float(cond["w2"]))
+        s, alphas = (sign, sign), (sign * w[0], sign * w[1])
+    res = nf.resonances(alphas, nf.KS_ORDER, tol)
     D0, bnf = d["D0"], (d["beta11"], d["beta12"], d["beta22"])
     if region == 2:
         return Verdict(family, alpha, beta, "energy", True,
@@ -205,10 +241,10 @@ def verdict(family, alpha, beta, tol=DEFAULT_TOL, backend="python") -> Verdict:
                        + (f" (resonances {res} listed)" if res else ""), ct, w, s, D0, bnf, res, d["b"], d["c"], minors)
     if stable == 1:
         why = f"Kovalev-Savchenko: simple frequencies, no resonance of order <= 4, D0 = {_num(D0)} != 0"
+    elif bool(cond["double"]):
+        why = "undecided: a double frequency (resonance (1, 1) of order 2)"
     elif res:
         why = f"undecided: resonance(s) {res} of order <= 4 (condition 2 of Kovalev-Savchenko fails)"
-    elif abs(w[0] - w[1]) <= tol * w[0]:
-        why = "undecided: a double frequency"
     else:
         why = f"undecided: D0 = {_num(D0)} is zero within tolerance (condition 3 fails)"
     return Verdict(family, alpha, beta, "gyroscopic", True if stable == 1 else None, why, ct, w, s, D0, bnf, res,

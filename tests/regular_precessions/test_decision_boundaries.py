@@ -1,0 +1,436 @@
+"""The verdict of the regular precessions on its decision boundaries (issue 20).
+
+Every rule of runtime/regular_precessions/verdict.py is tested at points ON its boundary and just
+beside it.  The boundaries are found here, at test time, by root finding (scipy's brentq) along
+search lines through each family's map; no boundary point is typed.  The rules decide with a
+tolerance tol (1e-8, runtime.normal_form): each boundary is a band |m| <= tol of a normalised
+measure m, so "on the boundary" means |m| = tol/2 (inside the band: the documented undecided
+verdict or convention) and "beside" means |m| = 2 tol on either side (outside it: the decided
+verdict).  The measures, computed here from the kernel outputs (b, c, omega1, omega2, sign_k,
+beta_ij, D0), not from the rules' helpers (the linear bands are in the invariants, where rounding
+is a few u, not in the frequencies, ill-conditioned at a double root: runtime.normal_form's
+``linear_kind``):
+
+  zero frequency   m = c / (b^2 + |c|);
+  double frequency m = (b^2 - 4c) / (b^2 + |c|);
+  resonance 1:k    m = (omega1 - k omega2)/omega1, k = 2, 3 (orders 3 and 4; with omega1 >= omega2
+                   these are the only resonances of order <= 4 besides the 1:1 and the zero
+                   frequency: |k1| omega1 = |k2| omega2 needs |k2| >= |k1|);
+  D0 = 0           m = D0 / (|beta11| alpha2^2 + 2 |beta12 alpha1 alpha2| + |beta22| alpha1^2);
+  existence        m = 1 - |cos theta0| (no tolerance: the relation is strict; on the edge, at a
+                   representable root, the family does not exist).
+
+The decided side is checked against the eigenvalues of J P computed by numpy from the Hessian of
+the Taylor kernel (a different route than the kernel's b, c formulas), and the resonance lists
+against an enumeration written here.  Invariants that must hold at every point of every map are
+stated once and searched for counter-examples by hypothesis.
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+from scipy.optimize import brentq
+
+from runtime.normal_form import J
+from runtime.regular_precessions import verdict as V
+
+TOL = V.DEFAULT_TOL
+# bound: model -- the decision bands of the rules are |m| <= TOL; the test points sit at half and
+# at twice the band edge, far from it in both directions compared with the rounding of m (~1e-15)
+INSIDE, OUTSIDE = 0.5, 2.0
+
+
+# --------------------------------------------------------------------------- kernel data at a point
+
+def data_at(family, alpha, beta):
+    return {k: float(v) for k, v in V.kernel_data(family, alpha, beta).items()}
+
+
+def m_zero(d):
+    return d["c"] / (d["b"] ** 2 + abs(d["c"]))
+
+
+def m_double(d):
+    return (d["b"] ** 2 - 4 * d["c"]) / (d["b"] ** 2 + abs(d["c"]))
+
+
+def m_resonance(k):
+    def m(d):
+        return (d["omega1"] - k * d["omega2"]) / d["omega1"]
+    return m
+
+
+def m_d0(d):
+    a1, a2 = d["sign1"] * d["omega1"], d["sign2"] * d["omega2"]
+    terms = abs(d["beta11"]) * a2 ** 2 + 2 * abs(d["beta12"] * a1 * a2) + abs(d["beta22"]) * a1 ** 2
+    return d["D0"] / terms
+
+
+def m_exist(family):
+    def m(alpha, beta):
+        return 1.0 - abs(float(V.cos_theta0(family, alpha, beta)))
+    return m
+
+
+# --------------------------------------------------------------------------- independent side checks
+
+def eigen_real_part(family, alpha, beta):
+    """max |Re lambda| / max |lambda| over the eigenvalues of J P, P the Hessian of the Taylor
+    kernel at the family's equilibrium, by numpy.linalg.eigvals."""
+    t = V.taylor(family, alpha, beta, order=2)
+    P = np.zeros((4, 4))
+    for e, c in t.items():
+        idx = [i for i, a in enumerate(e) for _ in range(a)]
+        i, j = idx
+        if i == j:
+            P[i, i] += 2 * c
+        else:
+            P[i, j] += c
+            P[j, i] += c
+    lam = np.linalg.eigvals(J @ P)
+    return float(np.max(np.abs(lam.real)) / np.max(np.abs(lam))), bool(np.all(np.linalg.eigvalsh(P) > 0)
+                                                                        or np.all(np.linalg.eigvalsh(P) < 0))
+
+
+def expected_resonances(alpha1, alpha2, max_order=4, tol=TOL):
+    """(k1, k2) with 0 < |k1| + |k2| <= max_order and |k1 alpha1 + k2 alpha2| <= tol max|alpha|,
+    normalised to a positive first non-zero entry, sorted by order then lexicographically with k2
+    descending: an enumeration of the whole square, independent of runtime.normal_form's."""
+    scale = max(abs(alpha1), abs(alpha2))
+    found = set()
+    for k1 in range(-max_order, max_order + 1):
+        for k2 in range(-max_order, max_order + 1):
+            if 0 < abs(k1) + abs(k2) <= max_order and abs(k1 * alpha1 + k2 * alpha2) <= tol * scale:
+                if k1 < 0 or (k1 == 0 and k2 < 0):
+                    k1, k2 = -k1, -k2
+                found.add((k1, k2))
+    return sorted(found, key=lambda k: (abs(k[0]) + abs(k[1]), k[0], -k[1]))
+
+
+# --------------------------------------------------------------------------- finding the boundaries
+
+#: search lines (family, fixed name, fixed value, the other parameter's interval): where the map has
+#: every kind of boundary (a survey of the maps, not boundary points: those are found below)
+LINES = [
+    ("cylindrical", "alpha", 0.9, (-3.0, 3.0)),
+    ("cylindrical", "alpha", 1.2, (-3.0, 3.0)),
+    ("cylindrical", "alpha", 1.9, (-3.0, 3.0)),
+    ("cylindrical", "beta", -0.2, (0.3, 2.0)),
+    ("conical", "alpha", 1.5, (-0.66, 0.66)),
+    ("conical", "beta", 0.5, (0.05, 2.0)),
+    ("hyperboloidal", "alpha", 0.5, (-2.4, 2.4)),
+    ("hyperboloidal", "alpha", 1.9, (-1.0, 1.0)),
+    ("hyperboloidal", "beta", 0.1, (0.05, 2.0)),
+]
+SAMPLES = 400
+
+MEASURES = {"zero": m_zero, "double": m_double, "resonance2": m_resonance(2), "resonance3": m_resonance(3),
+            "D0": m_d0}
+
+
+def point(line, x):
+    family, name, value, _ = line
+    return (value, x) if name == "alpha" else (x, value)
+
+
+@functools.lru_cache(maxsize=None)
+def crossings(kind):
+    """[(family, alpha, beta of the bracket ends, line)] where the measure ``kind`` changes sign
+    along a search line with the family existing on both ends and, for the resonance and D0
+    measures, the rules reaching that test (the gyroscopic or energy region on both ends)."""
+    out = []
+    for line in LINES:
+        family = line[0]
+        xs = np.linspace(*line[3], SAMPLES)
+        A, B = zip(*(point(line, x) for x in xs))
+        data = V.kernel_data(family, np.array(A), np.array(B))
+        region, _ = V.classify(data)
+        rows = [{k: float(v[i]) for k, v in data.items()} for i in range(SAMPLES)]
+        f = MEASURES[kind]
+        vals = []
+        for d, reg in zip(rows, region):
+            ok = not math.isnan(d["b"]) and (kind in ("zero", "double") or reg in (2, 3))
+            try:
+                vals.append(f(d) if ok else math.nan)
+            except (ValueError, ZeroDivisionError):
+                vals.append(math.nan)
+        for i in range(SAMPLES - 1):
+            a, b = vals[i], vals[i + 1]
+            if not (np.isfinite(a) and np.isfinite(b) and a * b < 0):
+                continue
+            if kind not in ("zero", "double") and region[i] != region[i + 1]:
+                continue
+            # the linear boundaries that bound the stable set: b > 0 on both sides (c = 0 or
+            # b^2 = 4c with b < 0 separates two kinds of instability), and c > 0 for b^2 = 4c
+            if not all(rows[j]["b"] > 0 and (kind != "double" or rows[j]["c"] > 0) for j in (i, i + 1)):
+                continue
+            if _is_zero_crossing(line, xs[i], xs[i + 1], kind):
+                out.append((line, xs[i], xs[i + 1]))
+    return out
+
+
+def _is_zero_crossing(line, lo, hi, kind):
+    """The sign change in [lo, hi] is a zero of the measure, not a pole (D0 changes sign through
+    infinity at a third-order resonance, where the normal form does not exist) nor a gap where
+    the kernel is not defined: brentq converges to a point where |m| is at the rounding level."""
+    f = MEASURES[kind]
+    try:
+        x0 = brentq(lambda x: f(data_at(line[0], *point(line, x))), lo, hi, xtol=1e-15,
+                    rtol=4 * 2.0 ** -52, maxiter=200)
+    except ValueError:                      # NaN inside the bracket
+        return False
+    # bound: decision threshold -- at a zero |m| ends at the rounding level (~1e-15), at a pole it
+    # stays O(1) (the measure is a ratio of terms of the same size); 1e-10 separates the two
+    return abs(f(data_at(line[0], *point(line, x0)))) < 1e-10
+
+
+def solve(line, lo, hi, kind, target):
+    """The parameter on ``line`` near the sign change in [lo, hi] where the measure equals
+    ``target``: the zero x0 of the measure first (brentq), then a bracket [x0, x] on the side where
+    the measure has the sign of ``target``, widened by the sample spacing until it reaches
+    |target|, and brentq again."""
+    f = MEASURES[kind]
+    family = line[0]
+
+    def m(x):
+        return f(data_at(family, *point(line, x)))
+    x0 = brentq(m, lo, hi, xtol=1e-15, rtol=4 * 2.0 ** -52, maxiter=200)
+    end = lo if np.sign(m(lo)) == np.sign(target) else hi
+    step = (hi - lo) * (1.0 if end == hi else -1.0)
+    x = end
+    for _ in range(20):
+        v = m(x)
+        if np.sign(v) == np.sign(target) and abs(v) >= abs(target):
+            break
+        x += step
+    else:
+        raise AssertionError(f"no bracket for m = {target} near {x0} on {line}")
+    return brentq(lambda y: m(y) - target, min(x0, x), max(x0, x), xtol=1e-15, rtol=4 * 2.0 ** -52, maxiter=200)
+
+
+def band_points(kind):
+    """[(line, {label: (alpha, beta)})] with labels 'on+', 'on-' (m = +-TOL/2) and 'beside+',
+    'beside-' (m = +-2 TOL) at every crossing of ``kind``."""
+    out = []
+    for line, lo, hi in crossings(kind):
+        pts = {}
+        for label, target in (("on+", INSIDE * TOL), ("on-", -INSIDE * TOL), ("beside+", OUTSIDE * TOL),
+                              ("beside-", -OUTSIDE * TOL)):
+            pts[label] = point(line, solve(line, lo, hi, kind, target))
+        out.append((line, pts))
+    return out
+
+
+def verdict(line, ab):
+    return V.verdict(line[0], *ab)
+
+
+# --------------------------------------------------------------------------- the boundaries
+
+def test_every_kind_of_boundary_is_found():
+    """The search lines cross every boundary the tests below need (not vacuous)."""
+    for kind in MEASURES:
+        assert crossings(kind), kind
+    families = {line[0] for line, _, _ in crossings("D0")}
+    assert families == set(V.FAMILIES), families
+
+
+def test_zero_frequency_boundary_c_equals_zero():
+    """c = 0: inside the band a zero frequency -- undecided ("degenerate", region "unstable") unless
+    the Hessian is definite (then stable by the energy); beside it, c < 0 is linearly unstable (a
+    real pair, confirmed by eigvals) and c > 0 linearly stable."""
+    for line, pts in band_points("zero"):
+        for label in ("on+", "on-"):
+            v = verdict(line, pts[label])
+            if v.region == "energy":
+                assert v.stable is True
+            else:
+                assert (v.region, v.stable) == ("unstable", None), (line, label, v)
+                assert v.reason == "a zero frequency (c = 0 within tolerance): degenerate", v.reason
+        v = verdict(line, pts["beside-"])
+        assert (v.region, v.stable) == ("unstable", False), (line, v)
+        assert v.reason.startswith("linearly unstable: c = det P < 0: a real pair of eigenvalues"), v.reason
+        re_part, _ = eigen_real_part(line[0], *pts["beside-"])
+        # bound: model -- c = -2 TOL S puts the real pair at |Re lambda| ~ sqrt(2 TOL) |lambda|
+        # ~ 1e-4 |lambda|; eigvals' rounding is ~1e-15 of |lambda|: compared with TOL
+        assert re_part > TOL, re_part
+        v = verdict(line, pts["beside+"])
+        assert v.region in ("energy", "gyroscopic"), (line, v)
+        re_part, _ = eigen_real_part(line[0], *pts["beside+"])
+        # bound: model -- purely imaginary eigenvalues: eigvals' rounding ~1e-15 |lambda| << TOL
+        assert re_part < TOL / 100, re_part
+
+
+def test_double_frequency_boundary_b2_equals_4c():
+    """b^2 = 4c: inside the band a double frequency (the 1:1 resonance) -- undecided ("degenerate")
+    unless the Hessian is definite; beside it, b^2 < 4c is a Krein collision passed (unstable,
+    confirmed by eigvals) and b^2 > 4c linearly stable (energy, or gyroscopic decided by
+    Kovalev-Savchenko)."""
+    for line, pts in band_points("double"):
+        for label in ("on+", "on-"):
+            v = verdict(line, pts[label])
+            if v.region == "energy":
+                assert v.stable is True and (1, -1) in v.resonances, v
+                assert v.reason.startswith("energy: the Hessian is definite"), v.reason
+            else:
+                assert (v.region, v.stable) == ("unstable", None), (line, label, v)
+                assert v.reason == "a double frequency (b^2 = 4c within tolerance): degenerate", v.reason
+        v = verdict(line, pts["beside-"])
+        if v.region != "energy":
+            assert (v.region, v.stable) == ("unstable", False), (line, v)
+            assert v.reason.startswith("linearly unstable: b^2 < 4c: a complex quadruple"), v.reason
+            re_part, _ = eigen_real_part(line[0], *pts["beside-"])
+            # bound: model -- d = -2 TOL S puts |Re lambda| at ~ sqrt(2 TOL) |lambda| / 2 ~ 7e-5
+            # |lambda|; eigvals' rounding near a double eigenvalue is ~sqrt(u) |lambda| ~ 1e-8
+            assert re_part > TOL, re_part
+        v = verdict(line, pts["beside+"])
+        assert v.region in ("energy", "gyroscopic"), (line, v)
+        assert v.resonances == [], v.resonances
+        if v.region == "gyroscopic":
+            assert v.stable is True, v
+
+
+@pytest.mark.parametrize("k", [2, 3])
+def test_resonance_boundaries_omega1_equals_k_omega2(k):
+    """omega1 = k omega2 (order k + 1): inside the band the resonance is listed, as the only one of
+    order <= 4, with the sign the Krein signs give (k1 alpha1 + k2 alpha2 = 0); gyroscopic points
+    are undecided (condition 2), energy points stable whatever the resonance; beside it nothing is
+    listed and gyroscopic points are Kovalev-Savchenko stable (D0 far from 0 there)."""
+    for line, pts in band_points(f"resonance{k}"):
+        for label in ("on+", "on-"):
+            v = verdict(line, pts[label])
+            a1, a2 = v.signs[0] * v.frequencies[0], v.signs[1] * v.frequencies[1]
+            kk = (1, -k) if v.signs[0] == v.signs[1] else (1, k)
+            assert v.resonances == [kk] == expected_resonances(a1, a2), (line, label, v.resonances)
+            if v.region == "gyroscopic":
+                assert v.stable is None, v
+                assert v.reason == (f"undecided: resonance(s) [{kk}] of order <= 4 (condition 2 of "
+                                    "Kovalev-Savchenko fails)"), v.reason
+            else:
+                assert v.region == "energy" and v.stable is True, v
+                assert v.reason.endswith(f"stable (resonances [{kk}] listed)"), v.reason
+        for label in ("beside+", "beside-"):
+            v = verdict(line, pts[label])
+            assert v.resonances == [] == expected_resonances(v.signs[0] * v.frequencies[0],
+                                                             v.signs[1] * v.frequencies[1]), v
+            assert v.stable is True, (line, label, v)
+            if v.region == "gyroscopic":
+                assert v.reason.startswith("Kovalev-Savchenko: simple frequencies, no resonance of order <= 4"), v
+
+
+def test_d0_equals_zero_boundary():
+    """D0 = 0 in the gyroscopic region: inside the band undecided (condition 3 fails), beside it
+    Kovalev-Savchenko stable on both sides; in the energy region stable on and beside it."""
+    n_gyro = 0
+    for line, pts in band_points("D0"):
+        for label in ("on+", "on-"):
+            v = verdict(line, pts[label])
+            if v.region == "gyroscopic":
+                n_gyro += 1
+                assert v.stable is None, (line, label, v)
+                assert v.reason.startswith("undecided: D0 = ") and v.reason.endswith(
+                    "is zero within tolerance (condition 3 fails)"), v.reason
+            else:
+                assert v.region == "energy" and v.stable is True, v
+        for label in ("beside+", "beside-"):
+            v = verdict(line, pts[label])
+            assert v.stable is True, (line, label, v)
+            if v.region == "gyroscopic":
+                assert v.reason == (f"Kovalev-Savchenko: simple frequencies, no resonance of order <= 4, "
+                                    f"D0 = {v.D0:.12g} != 0"), v.reason
+    assert n_gyro >= 2, n_gyro
+
+
+@pytest.mark.parametrize("family, alpha", [("conical", 0.5), ("conical", 1.25), ("hyperboloidal", 1.0),
+                                           ("hyperboloidal", 0.5)])
+def test_existence_edge(family, alpha):
+    """|cos theta0| = 1: the conical (alpha beta = +-1) and hyperboloidal (alpha beta = +-(4 - 3 alpha))
+    families end where they reach the cylindrical one.  At alphas where the edge is a representable
+    number the root found is exact, and the family does not exist there (the strict relation);
+    one ulp inside it exists, beyond it does not."""
+    m = m_exist(family)
+    for sign in (1.0, -1.0):
+        lo, hi = (0.0, sign * 10.0) if sign > 0 else (sign * 10.0, 0.0)
+        beta = brentq(lambda b: m(alpha, b), lo, hi, xtol=1e-300, rtol=4 * 2.0 ** -52)
+        # exact: alpha and the edge beta are binary fractions here, the root is exact
+        assert m(alpha, beta) == 0.0, (family, alpha, beta)
+        v = V.verdict(family, alpha, beta)
+        assert (v.region, v.stable) == ("none", None), v
+        assert v.reason.startswith(f"the {family} precession does not exist here: it needs"), v.reason
+        inside = np.nextafter(beta, 0.0)
+        assert V.exists(family, alpha, inside) and V.verdict(family, alpha, inside).region != "none"
+        outside = np.nextafter(beta, sign * np.inf)
+        assert not V.exists(family, alpha, outside)
+        assert V.verdict(family, alpha, outside).region == "none"
+
+
+def test_cylindrical_family_exists_everywhere():
+    alphas = np.linspace(0.05, 2.0, 7)
+    assert np.all(V.exists("cylindrical", alphas[:, None], np.linspace(-50, 50, 9)[None, :]))
+    # exact: a predicate at an input far outside the others' ranges (no tolerance)
+    assert V.exists("cylindrical", 1.3, 1e6) is True
+
+
+# --------------------------------------------------------------------------- invariants
+
+ALPHA = st.floats(0.05, 2.0)
+BETA = st.floats(-3.0, 3.0)
+
+
+def _check_invariants(family, alpha, beta):
+    v = V.verdict(family, alpha, beta)
+    region, stable = (int(x) for x in V.classify({k: np.asarray(val) for k, val in
+                                                   V.kernel_data(family, alpha, beta).items()}))
+    assert V.REGIONS[region] == v.region
+    assert {1: True, 0: False, -1: None}[stable] == v.stable
+    assert (v.region == "none") == (not V.exists(family, alpha, beta))
+    if v.region == "none":
+        assert v.stable is None
+        return
+    re_part, definite = eigen_real_part(family, alpha, beta)
+    if v.region == "energy":
+        assert v.stable is True and definite
+    if v.region == "gyroscopic":
+        assert not definite
+        a1, a2 = v.signs[0] * v.frequencies[0], v.signs[1] * v.frequencies[1]
+        assert v.resonances == expected_resonances(a1, a2)
+        if v.stable:
+            # gyroscopic and stable => no resonance of order <= 4, simple frequencies, D0 != 0
+            assert v.resonances == [] and v.frequencies[0] - v.frequencies[1] > TOL * v.frequencies[0]
+            assert abs(m_d0(data_at(family, alpha, beta))) > TOL
+        # bound: model -- simple imaginary eigenvalues: eigvals' rounding ~1e-15 |lambda| (far from
+        # a double eigenvalue, which the band excludes) against the TOL of the rules
+        assert re_part < TOL
+    if v.region == "unstable" and v.stable is False:
+        # bound: model -- the rules call it unstable beyond |Re| > TOL |lambda|; eigvals agrees to
+        # ~sqrt(u) near a double eigenvalue: compared with TOL/10
+        assert re_part > TOL / 10, (family, alpha, beta, re_part)
+
+
+@pytest.mark.parametrize("family", V.FAMILIES)
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(alpha=ALPHA, beta=BETA)
+def test_invariants_hold_everywhere(family, alpha, beta):
+    """At any (alpha, beta): the scalar verdict equals the vectorised classify; 'none' iff the family
+    does not exist; energy => definite Hessian and stable; gyroscopic => indefinite, imaginary
+    eigenvalues and the resonances an independent enumeration lists; gyroscopic and stable => no
+    resonance of order <= 4, simple frequencies, D0 != 0; unstable and decided => an eigenvalue with
+    a real part (eigvals)."""
+    _check_invariants(family, alpha, beta)
+
+
+@pytest.mark.parametrize("family", V.FAMILIES)
+def test_map_classification_equals_the_pointwise_verdict(family):
+    """The vectorised classify of a map (the CLI's and the figures' path) equals the scalar verdict
+    at every point of a small grid spanning every region."""
+    from runtime.regular_precessions.maps import precession_map
+    mp = precession_map(family, n=13, backend="python")
+    for i in range(13):
+        for j in range(13):
+            v = V.verdict(family, float(mp.alpha[i, j]), float(mp.beta[i, j]))
+            assert V.REGIONS[mp.region[i, j]] == v.region
+            assert {1: True, 0: False, -1: None}[int(mp.stable[i, j])] == v.stable

@@ -1,0 +1,257 @@
+"""The conditions REPORT.md prints for the three families (derive/regular_precessions/linear.py,
+entries rp:<family>-linear), point by point against an independent eigenvalue computation
+(issue 20, "one source per rule").
+
+REPORT.md prints b, c of lambda^4 + b lambda^2 + c, the linear-stability conditions b > 0, c > 0,
+b^2 - 4c > 0 and the leading minors of the Hessian P (the energy region by Sylvester).  The code
+decides with the generated kernel's b, c (derive/core/normal_form_program.py, another derivation)
+through runtime.normal_form.linear_kind, and with the kernel's minors (linear.definiteness itself).
+Here, at seeded points of each family and at points on the boundaries c = 0 and b^2 = 4c found by
+root finding on the printed expressions:
+  * the printed conditions are evaluated (SymPy lambdify) and compared with numpy's eigenvalues of
+    J P and eigvalsh of P, P the Hessian of the Taylor kernel: linearly stable with simple
+    frequencies iff all eigenvalues are imaginary and distinct, energy iff P is definite;
+  * the printed b, c equal the kernel's b, c (two derivations) to rounding;
+  * the printed resonance curves k^2 b^2 = (1 + k^2)^2 c pass through the points where the kernel's
+    omega1 = k omega2.
+A planted error in a printed condition (b^2 - 2c for b^2 - 4c, > for >=, a factor in c) fails.
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.optimize import brentq
+
+from runtime.normal_form import J
+from runtime.regular_precessions import verdict as V
+
+FAMILIES = V.FAMILIES
+
+
+@functools.lru_cache(maxsize=None)
+def printed(family):
+    """The printed (derived) expressions as numpy functions of (alpha, beta): b, c, the three
+    conditions' left-hand sides, the minors, and the resonance expressions for k = 1, 2, 3."""
+    from derive.regular_precessions import linear
+    from derive.regular_precessions.kernels import CHART
+    from derive.regular_precessions.symbols import alpha, beta, c0
+    ch = CHART[family]
+    b, c = linear.invariants(family, ch)
+    conds = linear.conditions(family, ch)
+    minors = linear.definiteness(family, ch)
+    res = {k: linear.resonance(family, k, ch) for k in (1, 2, 3)}
+    # the existence relation of each family (REPORT rp:<family>-existence): c0 = cos theta0
+    c0_of = {"cylindrical": sp.Integer(1), "conical": alpha * beta, "hyperboloidal": alpha * beta / (4 - 3 * alpha)}[family]
+    sub = {c0: c0_of}
+    lhs = [sp.sympify(r.lhs - r.rhs).xreplace(sub) for r in conds]
+    kinds = [type(r) for r in conds]
+
+    def f(expr):
+        return sp.lambdify((alpha, beta), sp.sympify(expr).xreplace(sub), "numpy")
+    return dict(b=f(b), c=f(c), lhs=[f(x) for x in lhs], kinds=kinds, minors=[f(m) for m in minors],
+                resonance={k: f(r) for k, r in res.items()})
+
+
+def printed_stable(family, a, bt):
+    """The printed conditions at a point: (linearly stable, energy)."""
+    p = printed(family)
+    ok = []
+    for g, kind in zip(p["lhs"], p["kinds"]):
+        v = float(g(a, bt))
+        ok.append(v > 0 if kind is sp.StrictGreaterThan else v >= 0 if kind is sp.GreaterThan else None)
+    assert None not in ok, p["kinds"]
+    m = [float(g(a, bt)) for g in p["minors"]]
+    energy = all(x > 0 for x in m) or (m[0] < 0 < m[1] and m[2] < 0 < m[3])
+    return all(ok), energy
+
+
+def hessian(family, a, bt):
+    t = V.taylor(family, a, bt, order=2)
+    P = np.zeros((4, 4))
+    for e, c in t.items():
+        i, j = [k for k, n in enumerate(e) for _ in range(n)]
+        if i == j:
+            P[i, i] += 2 * c
+        else:
+            P[i, j] += c
+            P[j, i] += c
+    return P
+
+
+def eigen_verdict(family, a, bt):
+    """(linearly stable with simple frequencies, definite) from numpy: eigvals of J P (imaginary and
+    distinct, relative to max|lambda|) and eigvalsh of P."""
+    P = hessian(family, a, bt)
+    lam = np.linalg.eigvals(J @ P)
+    scale = np.max(np.abs(lam))
+    imag = np.all(np.abs(lam.real) <= 1e-9 * scale)
+    w = np.sort(np.abs(lam.imag))[::2]
+    distinct = w[0] > 1e-6 * scale and w[1] - w[0] > 1e-6 * scale
+    ev = np.linalg.eigvalsh(P)
+    return bool(imag and distinct), bool(np.all(ev > 0) or np.all(ev < 0))
+
+
+#: where each family's regions lie (half the points are drawn there, half in 0.05 <= alpha <= 2,
+#: |beta| <= 3): the hyperboloidal gyroscopic region is small (1.4 < alpha, |beta| < 0.7)
+FOCUS = {"cylindrical": ((0.6, 2.0), (-3.0, 3.0)), "conical": ((0.9, 2.0), (-1.0, 1.0)),
+         "hyperboloidal": ((1.4, 2.0), (-0.7, 0.7))}
+
+
+def points(family, n=100, seed=7):
+    """Seeded points where the family exists, away from the boundaries (|c|, |b^2 - 4c| and the
+    minors above 1e-3 of b^2): there eigvals decides without doubt (its rounding is ~1e-15 and
+    ~sqrt(u) at a double eigenvalue)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    p = printed(family)
+    while len(out) < n:
+        (alo, ahi), (blo, bhi) = FOCUS[family] if len(out) % 2 else ((0.05, 2.0), (-3.0, 3.0))
+        a, bt = float(rng.uniform(alo, ahi)), float(rng.uniform(blo, bhi))
+        if not V.exists(family, a, bt):
+            continue
+        b, c = float(p["b"](a, bt)), float(p["c"](a, bt))
+        S = b * b + abs(c)
+        margins = [abs(c), abs(b * b - 4 * c)] + [abs(float(m(a, bt))) ** (4 / (k + 1)) for k, m in enumerate(p["minors"])]
+        # bound: decision margin -- far from every boundary, so that no rounding can decide
+        if min(margins) > 1e-3 * S:
+            out.append((a, bt))
+    return out
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_printed_conditions_equal_the_eigenvalues(family):
+    """At 100 seeded points per family: the printed linear conditions hold iff numpy's eigenvalues of
+    J P are imaginary and distinct, the printed Sylvester conditions iff eigvalsh(P) is definite, and
+    the verdict code's regions agree with both (the code decides with the kernel's b, c and minors)."""
+    n_stable = n_energy = 0
+    for a, bt in points(family):
+        lin, energy = printed_stable(family, a, bt)
+        e_lin, e_def = eigen_verdict(family, a, bt)
+        assert lin == e_lin, (family, a, bt)
+        assert energy == e_def, (family, a, bt)
+        v = V.verdict(family, a, bt)
+        assert v.region == ("energy" if energy else "gyroscopic" if lin else "unstable"), (family, a, bt, v.region)
+        n_stable += lin
+        n_energy += energy
+    # not vacuous: each region is sampled (the conical family has no gyroscopic region; the
+    # hyperboloidal one only a small one, ~2 % of its map)
+    need_gyro = {"cylindrical": 10, "conical": 0, "hyperboloidal": 5}[family]
+    assert n_energy > 10 and n_stable - n_energy >= need_gyro, (n_stable, n_energy)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_printed_b_c_equal_the_kernels(family):
+    """Two derivations of b, c (linear.invariants: the characteristic polynomial by SymPy; the kernel:
+    normal_form_program's trace and determinant of the Taylor coefficients) agree to rounding."""
+    p = printed(family)
+    for a, bt in points(family, n=60, seed=3):
+        d = V.kernel_data(family, a, bt)
+        b, c = float(p["b"](a, bt)), float(p["c"](a, bt))
+        S = b * b + abs(c)
+        # bound: model -- b and c are polynomials of degree <= 4 in alpha, beta (c0) with O(10)
+        # terms, each within |b| ~ sqrt(S) and S: 640 u sqrt(S) and 640 u S cover either
+        # evaluation order with a factor 10 to spare (a wrong term is O(1) of S)
+        assert abs(float(d["b"]) - b) <= 640 * 2.0 ** -53 * math.sqrt(S), (a, bt, d["b"], b)
+        # bound: model -- the same for c
+        assert abs(float(d["c"]) - c) <= 640 * 2.0 ** -53 * S, (a, bt, d["c"], c)
+
+
+def beta_line(family, a, n=241):
+    """n values of beta in [-3, 3] where the family exists at alpha = a (existence relations of
+    REPORT rp:<family>-existence: |alpha beta| < 1, |alpha beta| < |4 - 3 alpha|)."""
+    B = {"cylindrical": 3.0, "conical": 1.0 / a, "hyperboloidal": abs(4 - 3 * a) / a}[family]
+    B = min(3.0, B * (1 - 1e-9))
+    return np.linspace(-B, B, n)
+
+
+def _boundary_points(family, which):
+    """Roots (alpha, beta) of the printed c (which = 'c') or b^2 - 4c ('disc') along lines of fixed
+    alpha and of fixed beta, where b > 0 on both sides (the boundaries of the linearly stable set)."""
+    p = printed(family)
+
+    def f(a, bt):
+        b, c = float(p["b"](a, bt)), float(p["c"](a, bt))
+        return c if which == "c" else b * b - 4 * c
+    lines = [(lambda x, a=a: (a, x), beta_line(family, a, 121)) for a in (0.3, 0.9, 1.5, 1.9)]
+    lines += [(lambda x, bt=bt: (x, bt), np.linspace(0.05, 2.0, 121)) for bt in (-0.3, 0.1, 0.4)]
+    out = []
+    for at, xs in lines:
+        vals = [f(*at(x)) if V.exists(family, *at(x)) else math.nan for x in xs]
+        for i in range(len(xs) - 1):
+            if np.isfinite(vals[i]) and np.isfinite(vals[i + 1]) and vals[i] * vals[i + 1] < 0 \
+                    and float(p["b"](*at(xs[i]))) > 0 and float(p["b"](*at(xs[i + 1]))) > 0:
+                x0 = brentq(lambda x: f(*at(x)), xs[i], xs[i + 1], xtol=1e-15)
+                out.append((at, x0))
+    return out
+
+
+@pytest.mark.parametrize("family, which", [(f, w) for f in FAMILIES for w in ("c", "disc")])
+def test_printed_boundaries_are_where_the_eigenvalues_change(family, which):
+    """On the printed boundary c = 0 (b^2 = 4c) the eigenvalues of J P are a zero (double) pair, and
+    a step of 1e-4 across it changes the eigenvalue verdict: stable on the side the printed
+    conditions call stable, unstable on the other."""
+    pts = _boundary_points(family, which)
+    if not pts:
+        pytest.skip(f"the {family} family has no {which} = 0 boundary with b > 0 on these lines")
+    for at, x0 in pts:
+        a, bt = at(x0)
+        sides = []
+        for step in (-1e-4, 1e-4):
+            pa, pb = at(x0 + step * max(1.0, abs(x0)))
+            if not V.exists(family, pa, pb):
+                continue
+            lin, _ = printed_stable(family, pa, pb)
+            e_lin, _ = eigen_verdict(family, pa, pb)
+            assert lin == e_lin, (family, which, pa, pb)
+            sides.append(lin)
+        assert len(sides) < 2 or sides[0] != sides[1], (family, which, a, bt, sides)
+        lam = np.linalg.eigvals(J @ hessian(family, a, bt))
+        w = np.sort(np.abs(lam))
+        # bound: model -- on the boundary a zero pair (c = 0) or a double pair (b^2 = 4c); eigvals
+        # resolves a double eigenvalue to ~sqrt(u) |lambda| ~ 1e-8, a zero one to ~1e-15 |lambda|
+        if which == "c":
+            # bound: model -- a zero pair: eigvals' rounding ~1e-15 |lambda| << 1e-6
+            assert w[0] < 1e-6 * w[-1], w
+        else:
+            # bound: model -- the same (a double pair: sqrt(u) ~ 1e-8 << 1e-6)
+            assert w[-1] - w[0] < 1e-6 * w[-1], w
+
+
+def test_every_family_has_a_linear_boundary():
+    """Not vacuous: the lines cross both boundaries for at least two families."""
+    n = {(f, w): len(_boundary_points(f, w)) for f in FAMILIES for w in ("c", "disc")}
+    assert sum(1 for f in FAMILIES if n[(f, "c")]) >= 2 and sum(1 for f in FAMILIES if n[(f, "disc")]) >= 2, n
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+@pytest.mark.parametrize("k", [2, 3])
+def test_printed_resonance_curves_pass_through_the_kernels_resonances(family, k):
+    """k^2 b^2 - (1 + k^2)^2 c (linear.resonance) vanishes where the kernel's omega1 = k omega2
+    (found by brentq along lines of fixed alpha), and has opposite signs on the two sides.  (k = 1
+    is b^2 = 4c, where omega1 - omega2 touches 0 without a sign change: the boundary test above.)"""
+    p = printed(family)
+    found = 0
+    for a in (0.9, 1.2, 1.5, 1.9):
+        xs = beta_line(family, a)
+
+        def r(x):
+            d = V.kernel_data(family, a, x)
+            return float(d["omega1"]) - k * float(d["omega2"])
+        vals = [r(x) for x in xs]
+        for i in range(len(xs) - 1):
+            if np.isfinite(vals[i]) and np.isfinite(vals[i + 1]) and vals[i] * vals[i + 1] < 0:
+                x0 = brentq(r, xs[i], xs[i + 1], xtol=1e-15)
+                b = float(p["b"](a, x0))
+                val = float(p["resonance"][k](a, x0))
+                # bound: model -- the curve's expression at the kernel's root: the root is exact to
+                # ~1e-15 relative and the expression has terms of size b^2 (1 + k^2)^2
+                assert abs(val) < 1e-10 * b * b * (1 + k * k) ** 2, (family, k, a, x0, val)
+                lo, hi = float(p["resonance"][k](a, xs[i])), float(p["resonance"][k](a, xs[i + 1]))
+                if k > 1:
+                    assert lo * hi < 0, (family, k, a, lo, hi)
+                found += 1
+    assert found >= 1, (family, k)
