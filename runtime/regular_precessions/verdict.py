@@ -37,6 +37,7 @@ cylindrical one; there, and beyond, they do not exist ("none").
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from typing import List, Optional, Tuple
 
@@ -256,10 +257,17 @@ def taylor(family, alpha, beta, order=4):
     (the generated <family>_taylor kernel), for runtime.normal_form (an independent normaliser)."""
     family = check_family(family)
     alpha, beta = real_scalar("alpha", alpha), real_scalar("beta", beta)
+    check_alpha(alpha)
     if not exists(family, alpha, beta):
         raise InputError(f"the {family} precession does not exist at alpha = {alpha}, beta = {beta}")
     x = beta if family == "cylindrical" else math.acos(float(cos_theta0(family, alpha, beta)))
     vals = getattr(_rp(), f"{family}_taylor")(alpha, x)
-    keys = [(a1, b1, a2, d - a1 - b1 - a2) for d in range(2, order + 1) for a1 in range(d, -1, -1)
-            for b1 in range(d - a1, -1, -1) for a2 in range(d - a1 - b1, -1, -1)]
-    return {k: float(v) for k, v in zip(keys, vals) if float(v) != 0.0}
+    # the kernel's packing: degrees 2, 3, ... each in descending lexicographic order of
+    # (a1, b1, a2, b2) (derive/regular_precessions/taylor.py, exponents)
+    keys = list(itertools.islice(((a1, b1, a2, d - a1 - b1 - a2) for d in itertools.count(2) for a1 in range(d, -1, -1)
+                                  for b1 in range(d - a1, -1, -1) for a2 in range(d - a1 - b1, -1, -1)), len(vals)))
+    top = max(sum(k) for k in keys)
+    if isinstance(order, bool) or not isinstance(order, int) or not 2 <= order <= top:
+        raise InputError(f"order must be an integer in 2..{top} (make derive RP_TAYLOR_ORDER=N for more), "
+                         f"got {order!r}")
+    return {k: float(v) for k, v in zip(keys, vals) if sum(k) <= order and float(v) != 0.0}

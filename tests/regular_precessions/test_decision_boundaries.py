@@ -434,3 +434,142 @@ def test_map_classification_equals_the_pointwise_verdict(family):
             v = V.verdict(family, float(mp.alpha[i, j]), float(mp.beta[i, j]))
             assert V.REGIONS[mp.region[i, j]] == v.region
             assert {1: True, 0: False, -1: None}[int(mp.stable[i, j])] == v.stable
+
+
+# --------------------------------------------------------------------------- the verdict records
+
+def expected_record(family, alpha, beta, region, stable, reason):
+    """The Verdict the rules must return at a point, its fields built here from the kernel outputs
+    and the family's existence relation (REPORT rp:<family>-existence), the region, verdict and
+    reason being the test's expectation."""
+    d = data_at(family, alpha, beta)
+    ct = {"cylindrical": 1.0, "conical": alpha * beta, "hyperboloidal": alpha * beta / (4 - 3 * alpha)}[family]
+    minors = (d["m1"], d["m2"], d["m3"], d["m4"])
+    if region in ("none", "unstable"):
+        return V.Verdict(family, alpha, beta, region, stable, reason, ct, None, None, None, None, [], d["b"], d["c"], minors)
+    w, s = (d["omega1"], d["omega2"]), (int(d["sign1"]), int(d["sign2"]))
+    res = expected_resonances(s[0] * w[0], s[1] * w[1])
+    return V.Verdict(family, alpha, beta, region, stable, reason, ct, w, s, d["D0"], (d["beta11"], d["beta12"], d["beta22"]),
+                     res, d["b"], d["c"], minors)
+
+
+def _same(a, b):
+    """Verdicts equal field by field, NaN equal to NaN."""
+    for f in a.__dataclass_fields__:
+        x, y = getattr(a, f), getattr(b, f)
+        flat_x, flat_y = (np.asarray(x, dtype=object).ravel().tolist() if isinstance(x, tuple) else [x],
+                          np.asarray(y, dtype=object).ravel().tolist() if isinstance(y, tuple) else [y])
+        assert len(flat_x) == len(flat_y), (f, x, y)
+        for p, q in zip(flat_x, flat_y):
+            assert p == q or (isinstance(p, float) and isinstance(q, float) and math.isnan(p) and math.isnan(q)), (f, x, y)
+
+
+def _unstable_reason(family, alpha, beta, why):
+    d = data_at(family, alpha, beta)
+    return f"linearly unstable: {why} (b = {d['b']:.12g}, c = {d['c']:.12g})"
+
+
+RECORDS = [
+    # (family, alpha, beta, region, stable, reason or a function of the kernel data) at points far from
+    # every boundary, one per branch of the rules (the regions of the maps, README)
+    ("conical", 1.0, 2.0, "none", None,
+     "the conical precession does not exist here: it needs |alpha beta| < 1 (cos theta0 = 2)"),
+    ("hyperboloidal", 1.5, 1.0, "none", None,
+     "the hyperboloidal precession does not exist here: it needs |alpha beta| < |4 - 3 alpha| (cos theta0 = -3)"),
+    ("cylindrical", 0.9, 1.3, "unstable", False, "c = det P < 0: a real pair of eigenvalues"),
+    ("cylindrical", 0.9, 0.0, "unstable", False, "b^2 < 4c: a complex quadruple of eigenvalues (Krein collision passed)"),
+    ("hyperboloidal", 1.9, 0.0, "unstable", False, "b <= 0: the squared frequencies are not positive"),
+    ("cylindrical", 1.5, 2.0, "energy", True, "energy: the Hessian is definite, H2 a Lyapunov function (Dirichlet): stable"),
+    ("conical", 1.4, 0.5, "energy", True, "energy: the Hessian is definite, H2 a Lyapunov function (Dirichlet): stable"),
+    ("cylindrical", 0.9, 1.0, "gyroscopic", True, None),
+    ("hyperboloidal", 1.5, 0.3, "gyroscopic", True, None),
+]
+
+
+@pytest.mark.parametrize("family, alpha, beta, region, stable, reason", RECORDS)
+def test_verdict_records(family, alpha, beta, region, stable, reason):
+    """Every field of the Verdict at a point of each branch: the kernel outputs it reports, the
+    existence relation's cos theta0, the resonances, and the reason verbatim."""
+    d = data_at(family, alpha, beta)
+    if region == "unstable":
+        reason = _unstable_reason(family, alpha, beta, reason)
+    if reason is None:
+        reason = f"Kovalev-Savchenko: simple frequencies, no resonance of order <= 4, D0 = {d['D0']:.12g} != 0"
+    v = V.verdict(family, alpha, beta)
+    _same(v, expected_record(family, alpha, beta, region, stable, reason))
+
+
+def test_energy_at_a_double_frequency_reports_the_linear_steps_frequencies(monkeypatch):
+    """Where the Hessian is definite but the kernel's frequency formulas are not defined (NaN at a
+    double frequency: sqrt of a negative rounding residue), the verdict is the energy's, with the
+    frequencies of the linear step (runtime.normal_form.linear_kind), both of the energy's sign, and
+    the 1:1 listed.  Synthetic kernel data: b = 2, c = 1 (frequencies 1, 1), minors of a negative
+    definite matrix."""
+    data = {f: np.float64(np.nan) for f in V.FIELDS}
+    data.update(b=np.float64(2.0), c=np.float64(1.0), m1=np.float64(-1.0), m2=np.float64(1.0), m3=np.float64(-1.0),
+                m4=np.float64(1.0))
+    monkeypatch.setattr(V, "kernel_data", lambda *a, **k: dict(data))
+    v = V.verdict("cylindrical", 1.0, 1.0)
+    assert (v.region, v.stable) == ("energy", True)
+    # exact: the roots of x^2 + 2x + 1 are -1, -1: frequencies 1, 1
+    assert v.frequencies == (1.0, 1.0) and v.signs == (-1, -1)
+    assert v.resonances == [(1, -1), (2, -2)]
+    assert v.reason == ("energy: the Hessian is definite, H2 a Lyapunov function (Dirichlet): stable "
+                        "(resonances [(1, -1), (2, -2)] listed)")
+
+
+def test_the_tolerance_reaches_every_rule():
+    """A wider tol widens every band the same way in the scalar verdict and in classify: at a point
+    1e-5 (relative) off the 1:2 resonance the default tol decides (stable), tol = 1e-4 lists the
+    resonance (undecided); at a point 1e-5 off D0 = 0 likewise."""
+    line, lo, hi = next((ln, a, b) for ln, a, b in crossings("resonance2") if ln[0] == "cylindrical")
+    for kind, (line, lo, hi) in (("resonance2", (line, lo, hi)), ("D0", crossings("D0")[0])):
+        x = solve(line, lo, hi, kind, 1e-5)
+        a, b = point(line, x)
+        v1, v2 = V.verdict(line[0], a, b), V.verdict(line[0], a, b, tol=1e-4)
+        if v1.region != "gyroscopic":
+            continue
+        assert v1.stable is True and v2.stable is None, (kind, v1.reason, v2.reason)
+        data = V.kernel_data(line[0], np.array([a]), np.array([b]))
+        assert V.classify(data)[1].tolist() == [1] and V.classify(data, tol=1e-4)[1].tolist() == [-1]
+        assert V.conditions(data, tol=1e-4)["resonant" if kind == "resonance2" else "d0zero"].tolist() == [True]
+
+
+BAD = [
+    (dict(family="sideways", alpha=1.0, beta=1.0), "family must be one of cylindrical, conical, hyperboloidal, got 'sideways'"),
+    (dict(family="cylindrical", alpha="a", beta=1.0), "alpha must be a real number, got the string 'a'"),
+    (dict(family="cylindrical", alpha=1.0, beta="b"), "beta must be a real number, got the string 'b'"),
+    (dict(family="cylindrical", alpha=1.0, beta=math.nan), "beta must be finite, got nan"),
+    (dict(family="cylindrical", alpha=0.0, beta=1.0), "alpha = C/A must be finite and positive, got 0.0"),
+    (dict(family="cylindrical", alpha=2.5, beta=1.0), "alpha = C/A must be <= 2 for a rigid body (C <= A + B = 2A), got 2.5"),
+]
+
+
+@pytest.mark.parametrize("kw, msg", BAD)
+def test_bad_input_messages(kw, msg):
+    for fn in (V.verdict, V.taylor):
+        with pytest.raises(V.InputError) as err:
+            fn(**kw)
+        assert str(err.value) == msg
+
+
+def test_taylor_packing_and_order():
+    """taylor() maps the kernel's outputs to exponents in the packing of the derivation
+    (derive/regular_precessions/taylor.py ``exponents``), degrees 2..order, zeros dropped; order is
+    validated; a point where the family does not exist is refused."""
+    from derive.regular_precessions.taylor import exponents
+    for family, a, b in (("cylindrical", 0.9, 1.0), ("conical", 1.4, 0.5), ("hyperboloidal", 1.5, 0.3)):
+        x = b if family == "cylindrical" else math.acos(float(V.cos_theta0(family, a, b)))
+        vals = getattr(V._rp(), f"{family}_taylor")(a, x)
+        keys = [e for d in range(2, 5) for e in exponents(d)]
+        want = {e: float(v) for e, v in zip(keys, vals) if float(v) != 0.0}
+        assert V.taylor(family, a, b) == want
+        assert V.taylor(family, a, b, order=3) == {e: c for e, c in want.items() if sum(e) <= 3}
+        assert {sum(e) for e in V.taylor(family, a, b, order=2)} == {2}
+        for bad in (1, 5, 2.0, True):
+            with pytest.raises(V.InputError) as err:
+                V.taylor(family, a, b, order=bad)
+            assert str(err.value) == f"order must be an integer in 2..4 (make derive RP_TAYLOR_ORDER=N for more), got {bad!r}"
+    with pytest.raises(V.InputError) as err:
+        V.taylor("conical", 1.0, 2.0)
+    assert str(err.value) == "the conical precession does not exist at alpha = 1.0, beta = 2.0"
