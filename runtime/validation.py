@@ -57,7 +57,7 @@ def check_positive(name, value):
 def real_scalar(name, value):
     """float(value) for a finite real scalar; ValueError otherwise."""
     if isinstance(value, (bool, np.bool_)):
-        raise InputError(f"{name} must be a real number, got the boolean {value!r}")
+        raise InputError(f"{name} must be a real number, got the boolean {bool(value)!r}")
     if isinstance(value, (str, bytes)):
         raise InputError(f"{name} must be a real number, got the string {value!r}")
     arr = np.asarray(value)

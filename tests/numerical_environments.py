@@ -52,6 +52,11 @@ SENSITIVE = (
     "tests/de_moraes/test_runtime.py", "tests/de_moraes/test_kernels.py", "tests/de_moraes/test_series.py",
     "tests/de_moraes/test_geometry.py", "tests/regular_precessions/test_families.py",
     "tests/regular_precessions/test_dynamics.py",
+    # the decisions on their boundaries (bands at 1e-8 of measures known to ~1e-15) and the
+    # independent 50-digit references (issue 20)
+    "tests/test_normal_form_boundaries.py", "tests/regular_precessions/test_decision_boundaries.py",
+    "tests/regular_precessions/test_derived_conditions.py", "tests/regular_precessions/test_independent_references.py",
+    "tests/de_moraes/test_decision_boundaries.py", "tests/test_output_columns.py",
     # the other languages against C bit for bit and the 50-digit references, and the README's
     # printed examples, under glibc's non-FMA libm variants (~27 s)
     "tests/test_backend_fortran.py", "tests/test_backend_rust.py", "tests/test_readme_examples.py",

@@ -72,7 +72,7 @@ GROUPS = (
           ("tests/test_normal_form.py", "tests/test_normal_form_boundaries.py"),
           "the linear step, the resonance list and the Kovalev-Savchenko theorem"),
     Group("validation", ("runtime/validation.py",),
-          ("tests/test_runtime_validation.py",),
+          ("tests/test_runtime_validation.py", "tests/test_validation_rules.py"),
           "input rules shared by every key"),
     Group("de_moraes", ("runtime/de_moraes/stability.py",),
           ("tests/de_moraes/test_decision_boundaries.py",),

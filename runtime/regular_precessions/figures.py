@@ -6,7 +6,9 @@ Kovalev-Savchenko stable; orange: gyroscopic, undecided), the existence boundary
 resonance curves omega1 = 3 omega2 and omega1 = omega2 + ... drawn from their closed forms
 (k^2 b^2 = (1 + k^2)^2 c for k = 1, 2, 3: derive/regular_precessions/linear.py, contoured
 on a fine grid), and the D0 = 0 curves (contoured from the kernel's D0 inside the gyroscopic
-region).  CSV: one row per grid point, columns alpha, beta, region, omega1, omega2, D0, stable.
+region).  CSV: one row per grid point, columns alpha, beta, region, omega1, omega2, D0, stable;
+omega1, omega2 and D0 where the verdict reports them (regions energy and gyroscopic), nan
+elsewhere.
 Then the long integrations of check 7(d) (runtime/regular_precessions/long_runs.py:
 rp_long_runs.png + .csv, about 85 s for 10^4 orbits).
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import math
 import sys
 from pathlib import Path
 
@@ -33,7 +36,9 @@ COLORS = {"none": "#ffffff", "unstable": "#bdbdbd", "energy": "#6baed6", "ks": "
 
 
 def write_csv(path, pmap):
-    """The map as CSV (module docstring); floats as repr, stable as 1 / 0 / '' (undecided, none)."""
+    """The map as CSV (module docstring); floats as repr, stable as 1 / 0 / '' (undecided, none).
+    The frequencies and D0 are written where the verdict has them (energy, gyroscopic): the
+    kernel's omega1 is finite at a saddle-centre (c < 0), which the verdict calls unstable."""
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh, lineterminator="\n")
         w.writerow(CSV_COLUMNS)
@@ -41,8 +46,9 @@ def write_csv(path, pmap):
         for a, b, r, w1, w2, d, s in zip(pmap.alpha.ravel(), pmap.beta.ravel(), pmap.region.ravel(),
                                          pmap.data["omega1"].ravel(), pmap.data["omega2"].ravel(),
                                          pmap.data["D0"].ravel(), pmap.stable.ravel()):
-            w.writerow((repr(float(a)), repr(float(b)), REGIONS[int(r)], repr(float(w1)), repr(float(w2)),
-                        repr(float(d)), st[int(s)]))
+            has = REGIONS[int(r)] in ("energy", "gyroscopic")
+            w1, w2, d = (float(x) if has else math.nan for x in (w1, w2, d))
+            w.writerow((repr(float(a)), repr(float(b)), REGIONS[int(r)], repr(w1), repr(w2), repr(d), st[int(s)]))
 
 
 def resonance_function(family, k, alpha, beta):
