@@ -76,3 +76,4 @@ mutation: $(DEV_STAMP)
 
 mutation-check: $(DEV_STAMP)
 	$(PY) -m tools.mutation check
+	$(PY) -m pytest -q -p no:cacheprovider tests/mutation

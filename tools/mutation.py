@@ -177,26 +177,27 @@ def read_equivalent(folder=EQUIVALENT):
     ``- `<mutant name>` `<mutated line>` -- <why it changes nothing>`` (a backtick inside the
     mutated line is written twice); other lines are prose."""
     out = []
-    for path in sorted(folder.glob("*.md")):
+    for path in sorted(pathlib.Path(folder).glob("*.md")):
+        shown = path.relative_to(ROOT) if path.resolve().is_relative_to(ROOT) else path
         for i, text in enumerate(path.read_text().splitlines(), 1):
             if text.startswith("- `"):
                 m = ENTRY.match(text)
                 if not m:
-                    raise SystemExit(f"{path.relative_to(ROOT)}:{i}: not an entry "
-                                     f"(- `name` `mutated line` -- reason): {text}")
-                out.append(Equivalent(m["name"], m["line"].replace("``", "`"), m["reason"].strip(),
-                                      f"{path.relative_to(ROOT)}:{i}"))
+                    raise SystemExit(f"{shown}:{i}: not an entry (- `name` `mutated line` -- reason): {text}")
+                out.append(Equivalent(m["name"], m["line"].replace("``", "`"), m["reason"].strip(), f"{shown}:{i}"))
     return out
 
 
-def check(out=sys.stdout) -> int:
-    """Every listed mutant still exists and still makes the listed change (module docstring)."""
-    entries = read_equivalent()
+def check(out=sys.stdout, folder=None) -> int:
+    """Every listed mutant still exists and still makes the listed change (module docstring);
+    ``folder``: the lists (default tests/mutation/equivalent/)."""
+    entries = read_equivalent(EQUIVALENT if folder is None else folder)
+    listed = {p for g in GROUPS for p in g.modules}
+    by_module = {module_name(p): p for p in listed}
     known = {}
-    for g in GROUPS:
-        for path in g.modules:
-            if (ROOT / path).exists():
-                known.update(dict(mutants_of(path)))
+    for mod in sorted({e.name.rsplit(".", 1)[0] for e in entries}):
+        if mod in by_module and (ROOT / by_module[mod]).exists():
+            known.update(dict(mutants_of(by_module[mod])))
     bad = 0
     seen = set()
     for e in entries:
@@ -213,7 +214,7 @@ def check(out=sys.stdout) -> int:
                   f"`{e.line}` (stale: run `make mutation`)", file=out)
             bad += 1
     print(f"tests/mutation/equivalent/: {len(entries)} entries, {bad} stale "
-          f"({len(known)} mutants in the listed modules)", file=out)
+          f"({len(known)} mutants in the modules they name)", file=out)
     return 1 if bad else 0
 
 
