@@ -37,6 +37,7 @@ from scipy.optimize import brentq
 
 from runtime.normal_form import J
 from runtime.regular_precessions import verdict as V
+from tests.data_cache import cached, file_hash
 
 TOL = V.DEFAULT_TOL
 # bound: model -- the decision bands of the rules are |m| <= TOL; the test points sit at half and
@@ -137,8 +138,42 @@ def point(line, x):
     return (value, x) if name == "alpha" else (x, value)
 
 
-@functools.lru_cache(maxsize=None)
+def _search_key():
+    """What the boundary points depend on: the generated module, the search lines and bands."""
+    return [file_hash("generated/python/regular_precessions.py"), repr(LINES), SAMPLES, TOL, INSIDE, OUTSIDE]
+
+
+@functools.lru_cache(maxsize=1)
+def _boundary_data():
+    """{kind: {"crossings": [[line, lo, hi]], "points": [[line, {label: [alpha, beta]}]]}} for every
+    measure, found by root finding (below) and kept in build/test-cache (tests/data_cache.py: found
+    again when the kernel module or the search changes; never written by a mutant)."""
+    def compute():
+        out = {}
+        for kind in MEASURES:
+            cr = _crossings(kind)
+            out[kind] = {"crossings": [[list(ln), lo, hi] for ln, lo, hi in cr],
+                         "points": [[list(ln), pts] for ln, pts in _band_points(kind, cr)]}
+        return out
+    return cached("rp_decision_boundaries", _search_key(), compute)
+
+
+def _line(x):
+    family, name, value, rng = x
+    return (family, name, value, tuple(rng))
+
+
 def crossings(kind):
+    return [(_line(ln), lo, hi) for ln, lo, hi in _boundary_data()[kind]["crossings"]]
+
+
+def band_points(kind):
+    """[(line, {label: (alpha, beta)})] with labels 'on+', 'on-' (m = +-TOL/2) and 'beside+',
+    'beside-' (m = +-2 TOL) at every crossing of ``kind``."""
+    return [(_line(ln), {k: tuple(v) for k, v in pts.items()}) for ln, pts in _boundary_data()[kind]["points"]]
+
+
+def _crossings(kind):
     """[(family, alpha, beta of the bracket ends, line)] where the measure ``kind`` changes sign
     along a search line with the family existing on both ends and, for the resonance and D0
     measures, the rules reaching that test (the gyroscopic or energy region on both ends)."""
@@ -212,11 +247,9 @@ def solve(line, lo, hi, kind, target):
     return brentq(lambda y: m(y) - target, min(x0, x), max(x0, x), xtol=1e-15, rtol=4 * 2.0 ** -52, maxiter=200)
 
 
-def band_points(kind):
-    """[(line, {label: (alpha, beta)})] with labels 'on+', 'on-' (m = +-TOL/2) and 'beside+',
-    'beside-' (m = +-2 TOL) at every crossing of ``kind``."""
+def _band_points(kind, brackets):
     out = []
-    for line, lo, hi in crossings(kind):
+    for line, lo, hi in brackets:
         pts = {}
         for label, target in (("on+", INSIDE * TOL), ("on-", -INSIDE * TOL), ("beside+", OUTSIDE * TOL),
                               ("beside-", -OUTSIDE * TOL)):
