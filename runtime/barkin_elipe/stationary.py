@@ -98,6 +98,12 @@ _DEDUP_TOL = 1e-6
 #: the bound of |h0| (indistinguishable from one multiple root in double precision).
 _MULTI_MERGE = 1e-3
 _MERGE_RTOL = 1e-13
+#: The third harmonic is left out of the polynomial (not out of h0) when |a3|, |b3| are below
+#: this times the largest coefficient: numpy.roots then loses the roots on the unit circle
+#: (the two large roots, |z|^2 ~ |a1|/|a3|, swamp them in the companion matrix: measured from
+#: ~1e-45 down), while a third harmonic this small moves a root by < ~1e-18 rad and cannot add
+#: one (extra roots need |a3|, |b3| of order |a1|, |b1| / 3).
+_NEGLIGIBLE_THIRD = 2.0 ** -60
 _NEWTON_STEPS = 40
 
 
@@ -293,18 +299,22 @@ def zero_order_roots(C, S, *, return_multiple=False):
 
         z^3 h0 = [(a3 - i b3) z^6 + (a1 - i b1) z^4 + (a1 + i b1) z^2 + (a3 + i b3)] / 2,
 
-    a degree-6 polynomial (degree 4 if a3 = b3 = 0) solved by numpy.roots (coefficients scaled
-    to max 1).  Roots with | |z| - 1 | < 1e-4 give candidates psi = arg z, each refined by
-    safeguarded Newton steps on ``restricted3`` (existence h0, derivative -margin; a step is
-    refused if it exceeds 0.01 rad or increases |h0|) and kept if
+    a degree-6 polynomial (degree 4 if a3 = b3 = 0, or if both are below 2^-60 of the largest
+    coefficient: numpy.roots would lose the unit-circle roots next to the two huge ones, and
+    so small a third harmonic moves no root by more than ~1e-18 rad) solved by numpy.roots
+    (coefficients scaled to max 1).  Roots with | |z| - 1 | < 1e-4 give candidates
+    psi = arg z, each refined by safeguarded Newton steps on ``restricted3`` (existence h0,
+    derivative -margin; a step is refused if it exceeds 0.01 rad or increases |h0|) and kept if
     |h0| <= 1e-11 (|a1| + |b1| + |a3| + |b3|) (off-circle pairs from a near-tangency fail
     this).  The polynomial has only even powers (h0(psi + pi) = -h0(psi)), so candidates are
     taken mod pi, clustered there, and each root psi is returned with its mirror psi + pi:
     the root set is exactly symmetric.  Two candidates are one root if closer than 1e-6 rad,
-    or closer than 1e-3 rad with |h0| at their midpoint below 1e-13 of the bound (no bump
-    of h0 above rounding level separates them).
+    or closer than 1e-3 rad with |h0| at their midpoint and at the two quarter points between
+    them below 1e-13 of the bound (no bump of h0 above rounding level separates them; the
+    midpoint alone would merge psi0 - a and psi0 + a across a third root at psi0).
     A root is *multiple* if its cluster holds more than the z, -z pair of candidates, or if
-    |dh0/dpsi| <= MULTIPLE_ROOT_RTOL (|a1| + |b1| + 3 |a3| + 3 |b3|) there: Delta = dh0/dpsi0
+    |dh0/dpsi| <= MULTIPLE_ROOT_RTOL (|a1| + |b1| + 3 |a3| + 3 |b3|) there (on the tie: multiple;
+    a1..b3 the unscaled coefficients of zero_order_fourier): Delta = dh0/dpsi0
     = 0, the series (16) does not exist (bifurcation, 3 tan Phi = tan(3 Phi + phi)).  A
     multiple root is reported at the centroid of its cluster of polynomial roots (well
     conditioned: ~1e-15 rad in the tests, whereas single candidates are off by
@@ -335,7 +345,8 @@ def zero_order_roots(C, S, *, return_multiple=False):
     d_tol = MULTIPLE_ROOT_RTOL * d_bound * scale
     merge_tol = _MERGE_RTOL * h_bound * scale
 
-    poly = np.array([a3 - 1j * b3, 0, a1 - 1j * b1, 0, a1 + 1j * b1, 0, a3 + 1j * b3]) / 2
+    p3 = (a3, b3) if max(abs(a3), abs(b3)) >= _NEGLIGIBLE_THIRD else (0.0, 0.0)
+    poly = np.array([p3[0] - 1j * p3[1], 0, a1 - 1j * b1, 0, a1 + 1j * b1, 0, p3[0] + 1j * p3[1]]) / 2
     z = np.roots(poly)
 
     # h0(psi + pi) = -h0(psi): work on psi mod pi (w = z^2, the polynomial is a cubic in
@@ -353,7 +364,9 @@ def zero_order_roots(C, S, *, return_multiple=False):
         # Candidates of one multiple root are spread ~ eps_mach^(1/m) by numpy.roots (and
         # Newton converges only linearly there).  Two candidates are the same root if they
         # are closer than _DEDUP_TOL, or closer than _MULTI_MERGE with h0 between them at
-        # rounding level (distinct roots are separated by a bump of h0 above it).
+        # rounding level (distinct roots are separated by a bump of h0 above it): at the
+        # midpoint of the short arc and at its quarter points (the midpoint alone is blind
+        # when a third root sits halfway, as in a near-triple root psi0, psi0 +- a).
         dist = _circ_dist(a[0], b[0], math.pi)
         if dist < _DEDUP_TOL:
             return True
@@ -361,7 +374,7 @@ def zero_order_roots(C, S, *, return_multiple=False):
             return False
         lo, hi = sorted((a[0], b[0]))
         mid = 0.5 * (lo + hi) + (0.0 if hi - lo <= 0.5 * math.pi else 0.5 * math.pi)
-        return abs(_h0(mid, c3)[0]) <= merge_tol
+        return all(abs(_h0(x, c3)[0]) <= merge_tol for x in (mid, mid - 0.25 * dist, mid + 0.25 * dist))
     clusters = []
     for item in found:
         for cl in clusters:
@@ -438,7 +451,9 @@ class StationarySolution:
 
 
 def _convergence_ok(terms):
-    """Rule of the module docstring: T_N < T_j, j the last index < N with T_j != 0 (T_0 = 1)."""
+    """Rule of the module docstring: T_N < T_j, j the last index < N with T_j != 0 (T_0 = 1).
+
+    Strict: a tie T_N = T_j is no sign of convergence (rejected).  Returns (ok, j, T_j)."""
     full = (1.0,) + tuple(terms)
     N = len(full) - 1
     j = N - 1

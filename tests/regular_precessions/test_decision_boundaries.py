@@ -564,7 +564,10 @@ def test_the_tolerance_reaches_every_rule():
             continue
         assert v1.stable is True and v2.stable is None, (kind, v1.reason, v2.reason)
         data = V.kernel_data(line[0], np.array([a]), np.array([b]))
+        # bound: decision band -- tol = 1e-4 is 10x the point's 1e-5 offset (inside the band),
+        # the default 1e-8 is 1e-3x of it (outside): the same bands as the scalar verdict above
         assert V.classify(data)[1].tolist() == [1] and V.classify(data, tol=1e-4)[1].tolist() == [-1]
+        # bound: decision band -- as above (the point lies 1e-5 off the boundary, inside tol = 1e-4)
         assert V.conditions(data, tol=1e-4)["resonant" if kind == "resonance2" else "d0zero"].tolist() == [True]
 
 
