@@ -38,6 +38,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import difflib
+import fnmatch
 import json
 import os
 import pathlib
@@ -54,11 +55,39 @@ EQUIVALENT = ROOT / "tests" / "mutation" / "equivalent"
 
 @dataclasses.dataclass(frozen=True)
 class Group:
-    """Modules mutated together and the tests that decide about them."""
+    """Modules mutated together and the tests that decide about them.
+
+    ``functions``: the decision functions mutated, as dotted names (``runtime.normal_form.
+    linear_kind``, a method ``module.Class.method``); empty: every function of the modules.  A
+    module that also holds computing code (the Lie-series normaliser beside the theorem's tests)
+    is mutated in its deciding functions only; the others are tested against closed forms and
+    independent references elsewhere, not by mutants."""
     name: str
     modules: tuple
     tests: tuple
     why: str
+    functions: tuple = ()
+
+    def globs(self):
+        """mutmut name patterns of the mutated functions (``[]``: all)."""
+        from mutmut.mutation.trampoline_templates import mangle_function_name
+        out = []
+        for dotted in self.functions:
+            parts = dotted.split(".")
+            for k in range(len(parts) - 1, 0, -1):
+                mod = ".".join(parts[:k])
+                if any(module_name(p) == mod for p in self.modules):
+                    rest = parts[k:]
+                    break
+            else:
+                raise ValueError(f"group {self.name}: {dotted} is in none of {self.modules}")
+            cls, fn = (rest[0], rest[1]) if len(rest) == 2 else (None, rest[0])
+            out.append(f"{mod}.{mangle_function_name(name=fn, class_name=cls)}__mutmut_*")
+        return out
+
+    def selects(self, mutant):
+        globs = self.globs()
+        return not globs or any(fnmatch.fnmatch(mutant, g) for g in globs)
 
 
 #: The decision modules and their tests (issue 20: the verdict, stability and region/criterion
@@ -70,22 +99,40 @@ GROUPS = (
           "regions, existence and the Kovalev-Savchenko verdict of the three families"),
     Group("normal_form", ("runtime/normal_form.py",),
           ("tests/test_normal_form.py", "tests/test_normal_form_boundaries.py"),
-          "the linear step, the resonance list and the Kovalev-Savchenko theorem"),
+          "the linear step, the resonance list and the Kovalev-Savchenko theorem",
+          functions=tuple(f"runtime.normal_form.{f}" for f in (
+              "check_taylor", "hessian", "_quadratic_roots", "linear_kind", "is_zero_frequency", "is_double",
+              "resonance_vectors", "resonant_mask", "definite_sign", "d0_terms", "d0_is_zero", "invariants",
+              "_check_hessian", "linear_normal_form", "resonances", "_check_order", "kovalev_savchenko",
+              "_definite", "_energy_verdict", "_d0_scale"))),
     Group("validation", ("runtime/validation.py",),
           ("tests/test_runtime_validation.py", "tests/test_validation_rules.py"),
           "input rules shared by every key"),
     Group("de_moraes", ("runtime/de_moraes/stability.py",),
           ("tests/de_moraes/test_decision_boundaries.py",),
-          "the verdict pipeline at a point"),
+          "the verdict pipeline at a point",
+          functions=("runtime.de_moraes.stability.scaled_residual", "runtime.de_moraes.stability.analyse_point",
+                     "runtime.de_moraes.stability.verdicts")),
     Group("wang_gui_xu", ("runtime/wang_gui_xu/inertia.py", "runtime/wang_gui_xu/orbit.py",
                           "derive/wang_gui_xu/stability.py", "derive/wang_gui_xu/classical.py"),
           ("tests/wang_gui_xu/test_decision_boundaries.py",),
           "the physical region, the existence of the equilibrium radius, criterion (39)-(40) and "
-          "the classical region (45)"),
+          "the classical region (45)",
+          functions=("runtime.wang_gui_xu.inertia.physical_mask", "runtime.wang_gui_xu.inertia.check_inertia",
+                     "runtime.wang_gui_xu.inertia.inertia_from_sigmas", "runtime.wang_gui_xu.orbit.solve_Re",
+                     "runtime.wang_gui_xu.orbit._largest_root_scaled", "derive.wang_gui_xu.stability._check_degree",
+                     "derive.wang_gui_xu.stability.real_negative_roots_conditions",
+                     "derive.wang_gui_xu.stability.real_negative_roots_conditions_scaled",
+                     "derive.wang_gui_xu.classical._in_sigmas", "derive.wang_gui_xu.classical.pitch_condition_in_sigmas")),
     Group("barkin_elipe", ("runtime/barkin_elipe/stationary.py", "derive/barkin_elipe/restricted.py"),
           ("tests/barkin_elipe/test_decision_boundaries.py",),
           "existence (roots of h0, their multiplicity), the series rule, condition (20) and the "
-          "restricted tables"),
+          "restricted tables",
+          functions=tuple(f"runtime.barkin_elipe.stationary.{f}" for f in (
+              "validate_coefficients", "_check_eps", "_check_beta", "_check_order", "_refine", "zero_order_roots",
+              "_convergence_ok", "stationary_solutions")) + tuple(f"derive.barkin_elipe.restricted.{f}" for f in (
+              "conditions", "existence_stability", "hessian_margin_relation", "lagrange_row",
+              "_reduced_conditions", "bifurcation_relation"))),
     Group("regular_precessions_derived", ("derive/regular_precessions/linear.py",),
           ("tests/regular_precessions/test_derived_conditions.py",),
           "the conditions REPORT.md prints for the three families, against independent eigenvalues"),
@@ -260,7 +307,7 @@ def _results(work: pathlib.Path, group: Group):
     for path in group.modules:
         meta = work / "mutants" / (path + ".meta")
         codes = json.loads(meta.read_text())["exit_code_by_key"] if meta.exists() else {}
-        out[path] = {k: STATUS.get(v, "suspicious") for k, v in codes.items()}
+        out[path] = {k: STATUS.get(v, "suspicious") for k, v in codes.items() if group.selects(k)}
     return out
 
 
@@ -275,7 +322,7 @@ def run(groups, max_children, mutant_globs, keep, out=sys.stdout) -> int:
         t0 = time.time()
         print(f"mutation: group {g.name} ({', '.join(g.modules)}) with {', '.join(g.tests)}", file=out, flush=True)
         cmd = [sys.executable, "-c", "import sys; from mutmut.__main__ import cli; sys.exit(cli())", "run",
-               "--max-children", str(max_children), *mutant_globs]
+               "--max-children", str(max_children), *(mutant_globs or g.globs())]
         env = dict(os.environ, PYTHONHASHSEED="0")
         log = work / "mutmut.log"
         with open(log, "w") as fh:
@@ -338,9 +385,11 @@ def main(argv=None) -> int:
     if args.cmd == "check":
         return check()
     if args.cmd == "list":
-        for path in GROUP_BY_NAME[args.group].modules:
+        group = GROUP_BY_NAME[args.group]
+        for path in group.modules:
             for name, line in mutants_of(path):
-                print(f"{name}\t{line}")
+                if group.selects(name):
+                    print(f"{name}\t{line}")
         return 0
     unknown = [g for g in args.groups if g not in GROUP_BY_NAME]
     if unknown:

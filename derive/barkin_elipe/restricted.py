@@ -104,8 +104,7 @@ def reduced_substitution(k):
             {psi: (Phi - phi1) / 2, phi3: phi_ + 2 * phi1, K3: alpha * K1 / 28}, K1)
 
 
-@functools.lru_cache(maxsize=None)
-def reduced_conditions(k):
+def _reduced_conditions(k):
     """(existence, margin) of (8) (k = 3) / (12) (k = 4), derived by substituting the
     amplitude-phase form into E_k and -dE_k/dpsi and collecting (positive factor K1 removed;
     for k = 4 the margin is divided by the positive d(Phi)/d(psi) = 2 as well)."""
@@ -120,6 +119,10 @@ def reduced_conditions(k):
         assert _trig_identically_zero(e - e0, (Phi, phi_, phi1)), (k, e, e0)
         out.append(e0)
     return tuple(out)
+
+
+#: cached (SymPy work); a plain function under the cache, so that mutation testing reaches its body
+reduced_conditions = functools.lru_cache(maxsize=None)(_reduced_conditions)
 
 
 def _trig_identically_zero(e, angles):

@@ -18,6 +18,18 @@ def test_every_listed_module_and_test_exists():
             assert (root / path).is_file(), (g.name, path)
 
 
+def test_every_scoped_function_has_mutants():
+    """A group's ``functions`` name functions that mutmut mutates (a decorated function is not
+    mutated: a cache is applied as ``f = lru_cache(_f)``), and the selection drops the others."""
+    for g in M.GROUPS:
+        if not g.functions:
+            continue
+        names = [n for p in g.modules for n, _ in M.mutants_of(p)]
+        for glob in g.globs():
+            assert any(M.fnmatch.fnmatch(n, glob) for n in names), (g.name, glob)
+        assert any(not g.selects(n) for n in names) or g.name == "barkin_elipe", g.name
+
+
 def test_enumeration_names_like_mutmut():
     """Names <module>.x_<function>__mutmut_<k>, numbered from 1 within each function, and the mutated
     line is the line the mutant adds (validation.py: its first function's first mutants)."""
