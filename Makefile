@@ -38,9 +38,10 @@ derive-force: $(STAMP)
 # Both cores (pytest-xdist, --dist loadgroup: a module's tests stay in one worker, and each paper's
 # build is made once and shared by its freshness and registry tests: tests/conftest.py);
 # the ten slowest tests are listed at the end, and every skip with its reason (-rs: a missing
-# toolchain -- clang, tcc, gfortran, cargo -- skips its tests, saying which).
+# toolchain -- clang, tcc, gfortran, cargo -- skips its tests, saying which).  tests/mutation/ (the
+# mutation driver's own tests) runs in `make mutation-check`, which .ci/run calls after this.
 test: $(STAMP)
-	$(PY) -m pytest -q -rs -n 2 --dist loadgroup --durations=10 tests
+	$(PY) -m pytest -q -rs -n 2 --dist loadgroup --durations=10 tests --ignore=tests/mutation
 
 # The papers, in the order of common/papers.py (the one list of papers); expanded in the
 # recipes, after the venv exists.

@@ -104,7 +104,7 @@ from .validation import InputError
 __all__ = ["J", "KS_ORDER", "KovalevSavchenko", "LinearNormalForm", "BirkhoffNormalForm",
            "check_taylor", "hessian", "invariants", "linear_normal_form", "birkhoff", "normal_form",
            "kovalev_savchenko", "resonances", "resonance_vectors", "resonant_mask", "LINEAR_KINDS",
-           "linear_kind", "is_zero_frequency", "is_double", "definite_sign", "d0_terms", "d0_is_zero"]
+           "linear_kind", "is_zero_frequency", "definite_sign", "d0_terms", "d0_is_zero"]
 
 J = np.array([[0.0, 1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0],
               [0.0, 0.0, 0.0, 1.0], [0.0, 0.0, -1.0, 0.0]])
@@ -259,12 +259,6 @@ def is_zero_frequency(b, c, tol=_DEFAULT_TOL):
     b, c = np.asarray(b, dtype=float), np.asarray(c, dtype=float)
     with np.errstate(invalid="ignore"):
         return np.abs(c) <= tol * (b * b + np.abs(c))
-
-
-def is_double(omega1, omega2, tol=_DEFAULT_TOL):
-    """omega1 - omega2 <= tol omega1 (omega1 >= omega2): a double frequency, the 1:1 resonance."""
-    with np.errstate(invalid="ignore"):
-        return np.abs(np.asarray(omega1) - np.asarray(omega2)) <= tol * np.asarray(omega1)
 
 
 def resonance_vectors(max_order):

@@ -355,10 +355,8 @@ LINEAR_RULE = [
     (1.0, 0.25 - 2.0 ** -20, 2.0 ** -24, "elliptic"),
     (1.0, 0.25 - 2.0 ** -20, 2.0 ** -16, "degenerate"),
 ]
-#: (b, c, tol, zero frequency?), (omega1, omega2, tol, double?) -- inputs of the rules
+#: (b, c, tol, zero frequency?) -- inputs of the rule
 ZERO_RULE = [(1.0, 1e-9, 1e-8, True), (1.0, 1e-7, 1e-8, False), (2.0, -4e-8, 1e-8, True), (2.0, -4.1e-8, 1e-8, False)]
-DOUBLE_RULE = [(1.0, 1.0 - 2.0 ** -27, 2.0 ** -27, True), (1.0, 1.0 - 2.0 ** -26, 2.0 ** -27, False),
-               (2.0, 2.0 - 2.0 ** -26, 2.0 ** -27, True), (2.0, 2.0 - 2.0 ** -25, 2.0 ** -27, False)]
 
 
 def test_linear_kind_rule():
@@ -377,11 +375,21 @@ def test_linear_kind_rule():
     assert [K[i] for i in nf.linear_kind(b, c)[0]] == ["elliptic", "unstable", "degenerate", "unstable", "unstable"]
     for b, c, tol, zero in ZERO_RULE:
         assert bool(nf.is_zero_frequency(b, c, tol)) is zero, (b, c, tol)
-    for w1, w2, tol, double in DOUBLE_RULE:
-        # exact: omega1 - omega2 <= tol omega1, the tie included (binary fractions: exact differences)
-        assert bool(nf.is_double(w1, w2, tol)) is double, (w1, w2, tol)
-    # exact: equal and far-apart frequencies, vectorised
-    assert nf.is_double(np.array([1.0, 1.0]), np.array([1.0, 0.5])).tolist() == [True, False]
+
+
+@settings(max_examples=300, deadline=None)
+@given(b=st.floats(1e-3, 1e3), r=st.floats(0.0, 1.0), tol=st.sampled_from([1e-12, 1e-8, 1e-4, 1e-2]))
+def test_no_elliptic_point_has_a_double_frequency(b, r, tol):
+    """The regular-precession verdict needs no 1:1 test of its own: where linear_kind says
+    "elliptic" (d = b^2 - 4c > tol S), (omega1 - omega2) / omega1 > sqrt(tol) / 2 (omega1^2 - omega2^2
+    = sqrt(d), omega1^2 <= b), far outside a 1:1 band of tol omega1 (runtime/regular_precessions/
+    verdict.py); c = r b^2 / 4 sweeps the elliptic range up to the double root."""
+    c = r * b * b / 4
+    kind, w1, w2 = nf.linear_kind(b, c, tol)
+    if nf.LINEAR_KINDS[int(kind)] == "elliptic":
+        # bound: model, the inequality of the docstring with a factor 0.9 for the rounding of the
+        # frequencies (relative error ~ u / sqrt(tol) << 0.1 sqrt(tol))
+        assert float(w1 - w2) > 0.9 * math.sqrt(tol) / 2 * float(w1), (b, c, tol)
 
 
 #: leading minors and the sign Sylvester gives -- inputs of the rule

@@ -679,9 +679,11 @@ def dm_mismatches(d, doc, path):
         lam = np.linalg.eigvals(Jm @ H)
         scale = float(np.max(np.abs(lam)))
         written = [complex(*z) for z in got["linear_eigenvalues"]]
-        # bound: measured 2.9e-18 (AVX2), 2.9e-18 (noAVX2) of max|lambda| x 35: numpy's eigensolver on the
-        # scaled (nondimensional) matrix of the CLI and on the physical one here
-        unmatched = [z for z in written if not min(abs(z - l) for l in lam) <= 1e-16 * scale]
+        # bound: model, a backward-stable eigensolver (LAPACK dgeev) on the scaled (nondimensional) matrix
+        # of the CLI and on the physical one here: k n u max|lambda| with n = 4, k = 4, eigenvalue
+        # condition ~1 (simple, well separated): 16 u.  (A measured 2.9e-18 x 35 = 1e-16 held on an
+        # AVX2 EPYC and failed by 1.6x on an AVX-512 Xeon: below one ulp of max|lambda|.)
+        unmatched = [z for z in written if not min(abs(z - l) for l in lam) <= 16 * U * scale]
         if len(written) != 4 or unmatched:
             bad.append(("linear_eigenvalues", written, list(lam)))
         # bound: decision threshold, analyse_point's |Re lambda| <= tol max|lambda| (tol = 1e-8)

@@ -108,7 +108,6 @@ NOT_WALKED = {
     # their edges in tests/test_normal_form_boundaries.py
     normal_form.linear_kind: "rule on arrays (NaN: unstable)",
     normal_form.is_zero_frequency: "rule on arrays (NaN: False)",
-    normal_form.is_double: "rule on arrays (NaN: False)",
     normal_form.resonant_mask: "rule on arrays (NaN: False)",
     normal_form.definite_sign: "rule on arrays (NaN: 0, not definite)",
     normal_form.d0_terms: "rule on arrays (NaN propagates)",

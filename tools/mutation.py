@@ -101,7 +101,7 @@ GROUPS = (
           ("tests/test_normal_form.py", "tests/test_normal_form_boundaries.py"),
           "the linear step, the resonance list and the Kovalev-Savchenko theorem",
           functions=tuple(f"runtime.normal_form.{f}" for f in (
-              "check_taylor", "hessian", "_quadratic_roots", "linear_kind", "is_zero_frequency", "is_double",
+              "check_taylor", "hessian", "_quadratic_roots", "linear_kind", "is_zero_frequency",
               "resonance_vectors", "resonant_mask", "definite_sign", "d0_terms", "d0_is_zero", "invariants",
               "_check_hessian", "linear_normal_form", "resonances", "_check_order", "kovalev_savchenko",
               "_definite", "_energy_verdict", "_d0_scale"))),
@@ -342,11 +342,16 @@ def run(groups, max_children, mutant_globs, keep, out=sys.stdout) -> int:
                     unlisted.append((name, st))
                 counts[st] = counts.get(st, 0) + 1
             summary[path] = dict(group=g.name, seconds=round(seconds, 1), total=len(statuses), counts=counts,
-                                 unlisted=unlisted)
+                                 unlisted=unlisted, date=time.strftime("%Y-%m-%d %H:%M"))
         print(f"  {seconds:.0f} s", file=out, flush=True)
     SCRATCH.mkdir(parents=True, exist_ok=True)
+    ran = dict(summary)
+    if (SCRATCH / "summary.json").exists():          # the groups run earlier stay in the table
+        summary = {**json.loads((SCRATCH / "summary.json").read_text()), **ran}
+        summary = {p: summary[p] for g in GROUPS for p in g.modules if p in summary}
     (SCRATCH / "summary.json").write_text(json.dumps(summary, indent=1, sort_keys=True))
-    lines = ["| module | mutants | killed | timeout | equivalent | not killed | score |", "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    lines = ["| module | mutants | killed | timeout | equivalent | not killed | score | group run [s] |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     bad = 0
     for path, s in summary.items():
         c = s["counts"]
@@ -354,13 +359,14 @@ def run(groups, max_children, mutant_globs, keep, out=sys.stdout) -> int:
         timeout = c.get("timeout", 0)
         eq = c.get("equivalent", 0)
         left = len(s["unlisted"])
-        bad += left
+        bad += left if path in ran else 0
         score = (killed + timeout + eq) / s["total"] if s["total"] else 1.0
-        lines.append(f"| `{path}` | {s['total']} | {killed} | {timeout} | {eq} | {left} | {100 * score:.1f} % |")
+        lines.append(f"| `{path}` | {s['total']} | {killed} | {timeout} | {eq} | {left} | {100 * score:.1f} % "
+                     f"| {s['seconds']:.0f} |")
     table = "\n".join(lines)
     (SCRATCH / "summary.md").write_text(table + "\n")
     print(table, file=out)
-    for path, s in summary.items():
+    for path, s in ran.items():
         if s["unlisted"]:
             lines_of = dict(mutants_of(path))
             print(f"not killed in {path} (details: cd build/mutation/{s['group']} && mutmut show NAME):", file=out)

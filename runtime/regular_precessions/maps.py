@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 
 from ..validation import InputError, positive_int, real_scalar
-from .verdict import DEFAULT_TOL, FIELDS, REGIONS, check_family, classify, kernel_data
+from .verdict import DEFAULT_TOL, FIELDS, REGIONS, check_backend, check_family, classify, kernel_data
 
 
 @dataclasses.dataclass
@@ -39,8 +39,7 @@ def precession_map(family, alpha_range=(0.05, 2.0), beta_range=(-3.0, 3.0), n=20
         raise InputError(f"alpha_range must satisfy 0 < lo < hi <= 2, got ({alo}, {ahi})")
     if not blo < bhi:
         raise InputError(f"beta_range must have lo < hi, got ({blo}, {bhi})")
-    if backend not in ("c", "python"):
-        raise InputError(f"backend must be 'c' or 'python', got {backend!r}")
+    check_backend(backend)
     A, B = np.meshgrid(grid(alo, ahi, n), grid(blo, bhi, n), indexing="ij")
     data = kernel_data(family, A, B, backend=backend)
     region, stable = classify(data, tol)

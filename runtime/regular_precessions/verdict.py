@@ -14,7 +14,7 @@ reflections e_t -> -e_t, e_r -> -e_r leave the problem invariant).
 
 Regions and verdicts, per point, from the generated kernel <family>_normal_form, decided by the
 rules of runtime.normal_form (``linear_kind``, ``definite_sign``, ``resonance_vectors``,
-``resonant_mask``, ``is_double``, ``d0_terms``, ``d0_is_zero``: the same functions and tolerances as
+``resonant_mask``, ``d0_terms``, ``d0_is_zero``: the same functions and tolerances as
 ``kovalev_savchenko``, in the same order):
   "none"        the family does not exist there                     stable = None
   "energy"      the Hessian P is definite (Sylvester on the kernel's  stable = True
@@ -31,6 +31,9 @@ rules of runtime.normal_form (``linear_kind``, ``definite_sign``, ``resonance_ve
                   stable = None  (undecided) on a resonance k1 alpha1 + k2 alpha2 = 0,
                                  0 < |k1| + |k2| <= 4 (within ``tol`` omega1), or D0 = 0 (within
                                  tol x the size of its terms, ``d0_terms``).
+                No double frequency is elliptic: d = b^2 - 4c > tol S gives (omega1 - omega2) /
+                omega1 > sqrt(tol) / 2 (omega1^2 - omega2^2 = sqrt(d), omega1^2 <= b), far above
+                the 1:1 band tol (tol < 1/4); a double frequency within the band is "degenerate".
 On the existence edge |cos theta0| = 1 the conical and hyperboloidal families reach the
 cylindrical one; there, and beyond, they do not exist ("none").
 """
@@ -82,6 +85,16 @@ def check_beta(beta):
     return b if b.ndim else float(b)
 
 
+#: the kernels kernel_data evaluates: the generated numpy module or the compiled C library
+BACKENDS = ("python", "c")
+
+
+def check_backend(backend):
+    if backend not in BACKENDS:
+        raise InputError(f"backend must be 'python' or 'c', got {backend!r}")
+    return backend
+
+
 def cos_theta0(family, alpha, beta):
     """cos theta0 of the family at (alpha, beta) (1 for the cylindrical precession): the
     existence relation; |cos theta0| < 1 where the conical and hyperboloidal families exist."""
@@ -104,7 +117,7 @@ def exists(family, alpha, beta):
 def kernel_data(family, alpha, beta, backend="python"):
     """The outputs of <family>_normal_form at (alpha, beta) (arrays, NaN where the family does
     not exist or the linear part is not elliptic), as a dict of FIELDS."""
-    family = check_family(family)
+    family, backend = check_family(family), check_backend(backend)
     alpha, beta = check_alpha(alpha), check_beta(beta)
     if backend == "python" and isinstance(alpha, float) and isinstance(beta, float):
         # one point: the generated module's plain-float path (its results equal the array path's,
@@ -135,7 +148,7 @@ def conditions(data, tol=DEFAULT_TOL):
     """The conditions the rules decide with, at every point of kernel_data (arrays; module
     docstring): ``exists``, ``kind`` (runtime.normal_form.linear_kind: index into LINEAR_KINDS),
     ``definite`` (Sylvester on the minors), ``alpha1``, ``alpha2`` (sign_k omega_k),
-    ``resonant`` (some resonance of order <= KS_ORDER), ``double``, ``d0zero``, and the
+    ``resonant`` (some resonance of order <= KS_ORDER), ``d0zero``, and the
     frequencies ``w1``, ``w2`` of the linear step (finite where the kernel's are NaN: at a double
     or zero frequency)."""
     b, c = data["b"], data["c"]
@@ -146,7 +159,7 @@ def conditions(data, tol=DEFAULT_TOL):
     terms = nf.d0_terms(data["beta11"], data["beta12"], data["beta22"], a1, a2)
     return dict(exists=~np.isnan(b), kind=kind, w1=lw1, w2=lw2,
                 definite=nf.definite_sign((data["m1"], data["m2"], data["m3"], data["m4"])) != 0,
-                alpha1=a1, alpha2=a2, resonant=resonant, double=nf.is_double(w1, w2, tol),
+                alpha1=a1, alpha2=a2, resonant=resonant,
                 d0zero=nf.d0_is_zero(data["D0"], terms, tol))
 
 
@@ -159,7 +172,7 @@ def decide(cond):
     degenerate = kind == nf.LINEAR_KINDS.index("degenerate")
     energy = exists & definite
     gyro = exists & ~definite & elliptic
-    ks_ok = gyro & ~cond["resonant"] & ~cond["double"] & ~cond["d0zero"]
+    ks_ok = gyro & ~cond["resonant"] & ~cond["d0zero"]
     region = np.where(~exists, 0, np.where(energy, 2, np.where(gyro, 3, 1)))
     undecided = ~exists | (gyro & ~ks_ok) | (exists & ~definite & degenerate)
     stable = np.where(energy | ks_ok, 1, np.where(undecided, -1, 0))
@@ -226,14 +239,14 @@ def verdict(family, alpha, beta, tol=DEFAULT_TOL, backend="python") -> Verdict:
         return Verdict(family, alpha, beta, "unstable", False if stable == 0 else None, why,
                        ct, None, None, None, None, [], d["b"], d["c"], minors)
     w = (d["omega1"], d["omega2"])
-    s = (int(d["sign1"]), int(d["sign2"])) if math.isfinite(d["sign1"] + d["sign2"]) else None
+    s = (int(d["sign1"]), int(d["sign2"])) if all(math.isfinite(d[k]) for k in ("sign1", "sign2")) else None
     alphas = (float(cond["alpha1"]), float(cond["alpha2"]))
     if not all(math.isfinite(x) for x in w + alphas):
         # energy region at a double frequency: the kernel's formulas are not defined there, the
         # linear step's frequencies are; both modes have the energy's sign
         sign = int(nf.definite_sign(minors))
         w = (float(cond["w1"]), float(cond["w2"]))
-        s, alphas = (sign, sign), (sign * w[0], sign * w[1])
+        s, alphas = (sign, sign), tuple(sign * x for x in w)
     res = nf.resonances(alphas, nf.KS_ORDER, tol)
     D0, bnf = d["D0"], (d["beta11"], d["beta12"], d["beta22"])
     if region == 2:
@@ -242,8 +255,6 @@ def verdict(family, alpha, beta, tol=DEFAULT_TOL, backend="python") -> Verdict:
                        + (f" (resonances {res} listed)" if res else ""), ct, w, s, D0, bnf, res, d["b"], d["c"], minors)
     if stable == 1:
         why = f"Kovalev-Savchenko: simple frequencies, no resonance of order <= 4, D0 = {_num(D0)} != 0"
-    elif bool(cond["double"]):
-        why = "undecided: a double frequency (resonance (1, 1) of order 2)"
     elif res:
         why = f"undecided: resonance(s) {res} of order <= 4 (condition 2 of Kovalev-Savchenko fails)"
     else:

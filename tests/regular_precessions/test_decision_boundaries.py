@@ -564,11 +564,88 @@ def test_the_tolerance_reaches_every_rule():
             continue
         assert v1.stable is True and v2.stable is None, (kind, v1.reason, v2.reason)
         data = V.kernel_data(line[0], np.array([a]), np.array([b]))
+        if kind == "resonance2":       # the scalar verdict's list too (the reason names it)
+            assert v1.resonances == [] and v2.resonances and v2.reason.startswith("undecided: resonance(s)")
         # bound: decision band -- tol = 1e-4 is 10x the point's 1e-5 offset (inside the band),
-        # the default 1e-8 is 1e-3x of it (outside): the same bands as the scalar verdict above
+        # the default 1e-8 is 1e-3x of it (outside)
         assert V.classify(data)[1].tolist() == [1] and V.classify(data, tol=1e-4)[1].tolist() == [-1]
         # bound: decision band -- as above (the point lies 1e-5 off the boundary, inside tol = 1e-4)
         assert V.conditions(data, tol=1e-4)["resonant" if kind == "resonance2" else "d0zero"].tolist() == [True]
+
+
+def _crafted(monkeypatch, **fields):
+    """verdict() on kernel outputs given here (the others NaN), the family's own checks kept: the
+    branches of the reason on exact invariants that no (alpha, beta) reaches exactly.  Returns
+    the list of backends kernel_data was asked for."""
+    asked = []
+
+    def fake(family, alpha, beta, backend="python"):
+        asked.append(backend)
+        return {f: np.float64(fields.get(f, math.nan)) for f in V.FIELDS}
+    monkeypatch.setattr(V, "kernel_data", fake)
+    return asked
+
+
+INDEFINITE = dict(m1=1.0, m2=-1.0, m3=1.0, m4=1.0)
+#: (b, c, the reason's clause) in the unstable region: every branch, at its ties (c = 0 with
+#: b <= 0, b^2 = 4c with b < 0: exact in binary) and inside
+UNSTABLE_REASONS = [(-1.0, 0.0, "b <= 0"), (-2.0, 1.0, "b <= 0"), (-2.0, 0.9, "b <= 0"), (1.0, -1.0, "c = det P < 0"),
+                    (1.0, 1.0, "b^2 < 4c"), (0.0, 1.0, "b^2 < 4c"), (-1.0, -1.0, "c = det P < 0")]
+
+
+@pytest.mark.parametrize("b, c, clause", UNSTABLE_REASONS)
+def test_unstable_reason_on_exact_invariants(monkeypatch, b, c, clause):
+    _crafted(monkeypatch, b=b, c=c, **INDEFINITE)
+    v = V.verdict("cylindrical", 1.0, 1.0)
+    assert (v.region, v.stable) == ("unstable", False)
+    assert v.reason.startswith(f"linearly unstable: {clause}"), v.reason
+    assert v.reason.endswith(f"(b = {b:.12g}, c = {c:.12g})")
+
+
+def test_degenerate_reason_follows_the_tolerance(monkeypatch):
+    """c = 1e-5 b^2: a zero frequency within tol = 1e-4 (undecided, "degenerate"), elliptic at the
+    default tol; b^2 - 4c = 1e-5 b^2 likewise a double frequency within tol = 1e-4."""
+    for c, what in ((1e-5, "a zero frequency (c = 0 within tolerance)"),
+                    (0.25 - 2.5e-6, "a double frequency (b^2 = 4c within tolerance)")):
+        _crafted(monkeypatch, b=1.0, c=c, **INDEFINITE)
+        v = V.verdict("cylindrical", 1.0, 1.0, tol=1e-4)
+        assert (v.region, v.stable, v.reason) == ("unstable", None, what + ": degenerate")
+        # bound: decision band -- c and b^2 - 4c are 1e-5 b^2, outside the default band 1e-8
+        assert V.nf.LINEAR_KINDS[int(V.nf.linear_kind(1.0, c)[0])] == "elliptic"
+
+
+def test_energy_at_a_double_frequency_uses_the_linear_step(monkeypatch):
+    """Definite Hessian, b = 8, c = 16 (the double root x = -4: frequencies 2, 2), the kernel's
+    frequencies undefined (NaN): both modes take the energy's sign, and the 1:1 and 2:2
+    resonances of (2, 2) are listed."""
+    _crafted(monkeypatch, b=8.0, c=16.0, m1=1.0, m2=1.0, m3=1.0, m4=1.0)
+    v = V.verdict("cylindrical", 1.0, 1.0)
+    # exact: sqrt(-x) of the exact double root -4
+    assert (v.region, v.stable, v.frequencies, v.signs) == ("energy", True, (2.0, 2.0), (1, 1))
+    assert v.resonances == [(1, -1), (2, -2)]
+    _crafted(monkeypatch, b=8.0, c=16.0, m1=-1.0, m2=1.0, m3=-1.0, m4=1.0)
+    v = V.verdict("cylindrical", 1.0, 1.0)
+    # exact: as above, the signs from the negative definite minors
+    assert (v.frequencies, v.signs, v.resonances) == ((2.0, 2.0), (-1, -1), [(1, -1), (2, -2)])
+
+
+def test_verdict_passes_its_backend(monkeypatch):
+    asked = _crafted(monkeypatch, b=1.0, c=-1.0, **INDEFINITE)
+    V.verdict("cylindrical", 1.0, 1.0)
+    V.verdict("cylindrical", 1.0, 1.0, backend="c")
+    assert asked == ["python", "c"]
+
+
+def test_backend_is_checked():
+    for call in (lambda: V.kernel_data("cylindrical", 1.0, 1.0, backend="fortran"),
+                 lambda: V.verdict("cylindrical", 1.0, 1.0, backend=None)):
+        with pytest.raises(V.InputError) as err:
+            call()
+        assert str(err.value).startswith("backend must be 'python' or 'c', got ")
+    # the C kernels and the numpy ones decide alike (bit for bit equal outputs: README "numpy")
+    a = V.verdict("conical", 1.4, 0.5, backend="c")
+    # exact: the C and numpy kernels print the same expression trees (test_all_kernels: bit for bit)
+    assert a == V.verdict("conical", 1.4, 0.5)
 
 
 BAD = [

@@ -190,7 +190,12 @@ def test_kernel_normal_form_equals_the_general_normaliser(family):
     """On 30 random linearly stable points per family: the kernel's frequencies, signs and D0
     against runtime.normal_form.kovalev_savchenko on the same family's Taylor kernel.  bound:
     measured 2.1e-14 (AVX2), 2.1e-14 (noAVX2) relative x 4.8 -> 1e-13; a wrong normal-form
-    coefficient breaks it by orders of magnitude."""
+    coefficient breaks it by orders of magnitude.  This check shares the kernel's Taylor output
+    with what it checks, and its margin is thin (an accuracy loss of 1.5x its measured value
+    passed it once, issue 20): the orders-of-magnitude check of the same quantities is
+    tests/regular_precessions/test_independent_references.py (a 50-digit Hamiltonian of its own,
+    finite-difference Taylor coefficients, its bounds from an error model; planted errors of 1e-6
+    fail it by 1e5-1e9x)."""
     rng = np.random.default_rng(4)
     done = 0
     while done < 30:
