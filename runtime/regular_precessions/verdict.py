@@ -275,8 +275,10 @@ def taylor(family, alpha, beta, order=4):
     vals = getattr(_rp(), f"{family}_taylor")(alpha, x)
     # the kernel's packing: degrees 2, 3, ... each in descending lexicographic order of
     # (a1, b1, a2, b2) (derive/regular_precessions/taylor.py, exponents)
-    keys = list(itertools.islice(((a1, b1, a2, d - a1 - b1 - a2) for d in itertools.count(2) for a1 in range(d, -1, -1)
-                                  for b1 in range(d - a1, -1, -1) for a2 in range(d - a1 - b1, -1, -1)), len(vals)))
+    # (degrees 2 .. len(vals) + 1 hold more than len(vals) keys: a bounded search, never a hang)
+    keys = list(itertools.islice(((a1, b1, a2, d - a1 - b1 - a2) for d in range(2, len(vals) + 2)
+                                  for a1 in range(d, -1, -1) for b1 in range(d - a1, -1, -1)
+                                  for a2 in range(d - a1 - b1, -1, -1)), len(vals)))
     top = max(sum(k) for k in keys)
     if isinstance(order, bool) or not isinstance(order, int) or not 2 <= order <= top:
         raise InputError(f"order must be an integer in 2..{top} (make derive RP_TAYLOR_ORDER=N for more), "
