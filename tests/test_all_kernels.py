@@ -81,10 +81,14 @@ def manifest_papers():
         return {}
 
 
-def manifest_cases(papers):
-    """One pytest parameter (key, kernel name) per kernel, in its paper's xdist group (the tests
-    that need the paper's build share it)."""
-    return [pytest.param(key, k.name, id=f"{key}.{k.name}", marks=pytest.mark.xdist_group(f"paper:{key}"))
+def manifest_cases(papers, group="paper"):
+    """One pytest parameter (key, kernel name) per kernel, in the xdist group ``<group>:<key>``:
+    "paper" (the default) for tests that need the paper's build (they share it: the 50-digit
+    references evaluate the derived expressions), another name for tests that need only the
+    generated files (a language's bitwise comparison with C: its own group, so that its compile
+    runs on the other worker while the paper's build runs; the compiled module is cached on disk,
+    under a lock, for the paper group's tests of the same language)."""
+    return [pytest.param(key, k.name, id=f"{key}.{k.name}", marks=pytest.mark.xdist_group(f"{group}:{key}"))
             for key, ks in papers.items() for k in ks]
 
 

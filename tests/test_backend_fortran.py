@@ -56,6 +56,8 @@ N_REFERENCE = 3         # per kernel, for the 50-digit references (mpmath: slow)
 
 PAPERS = manifest_papers()
 CASES = manifest_cases(PAPERS)
+#: the bitwise comparisons need no build: their own groups (manifest_cases)
+BITWISE_CASES = manifest_cases(PAPERS, group="fortran")
 
 
 # -- the driver program ---------------------------------------------------------------------------
@@ -215,7 +217,7 @@ def test_every_paper_has_a_fortran_module():
         assert all("fortran" in k.symbols for k in kernels), key
 
 
-@pytest.mark.parametrize("key, name", CASES)
+@pytest.mark.parametrize("key, name", BITWISE_CASES)
 def test_fortran_equals_c_bitwise(key, name):
     """Scalar form per point == batch form == the C batch form, bit for bit."""
     k, cols, scalar, batch, c = paper_run(key)[name]

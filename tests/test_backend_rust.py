@@ -63,6 +63,8 @@ N_REFERENCE = 4         # per kernel, for the 50-digit references (mpmath: slow)
 PAPERS = manifest_papers()
 KERNELS = [k for ks in PAPERS.values() for k in ks]          # the driver's kernel j
 CASES = manifest_cases(PAPERS)
+#: the bitwise comparisons need no build: their own groups (manifest_cases)
+BITWISE_CASES = manifest_cases(PAPERS, group="rust")
 
 
 def _cargo(*args, cwd):
@@ -394,7 +396,7 @@ def test_clippy_is_clean():
     assert "warning" not in log, log
 
 
-@pytest.mark.parametrize("key, name", CASES)
+@pytest.mark.parametrize("key, name", BITWISE_CASES)
 def test_rust_equals_c_bitwise(key, name):
     """Scalar form per point == batch form == the C batch form, bit for bit."""
     k, cols, scalar, batch, c = paper_run(key)[name]
