@@ -400,7 +400,10 @@ def linear_normal_form(P, tol: float = _DEFAULT_TOL) -> LinearNormalForm:
         v = _null_vector(A - 1j * w * np.eye(_NVARS))
         a, b = v.real.copy(), v.imag.copy()
         c = float(a @ J @ b)
-        if not abs(c) > tol:                 # |v| = 1; c = 0 only at a collision of modes
+        # c = Omega(a, b) against |a| |b| (not against 1: a stretched pair of coordinates,
+        # (q, p) -> (q / sqrt k, sqrt k p), a symplectic change that changes no verdict, makes
+        # c ~ 1/k with |v| = 1; |c| / (|a| |b|) stays 1 there and -> 0 only at a collision of modes)
+        if not abs(c) > tol * float(np.linalg.norm(a) * np.linalg.norm(b)):
             return LinearNormalForm("degenerate", f"eigenvector of i*{_num(w)} has "
                                     f"a^T J b = {_num(c)} (modes not separable)", lams,
                                     omega=(w1, w2))

@@ -58,6 +58,7 @@ SENSITIVE = (
     "tests/regular_precessions/test_derived_conditions.py", "tests/regular_precessions/test_independent_references.py",
     "tests/de_moraes/test_decision_boundaries.py", "tests/test_output_columns.py",
     "tests/wang_gui_xu/test_decision_boundaries.py", "tests/barkin_elipe/test_decision_boundaries.py",
+    "tests/test_normal_form_mutants.py",
     # the other languages against C bit for bit and the 50-digit references, and the README's
     # printed examples, under glibc's non-FMA libm variants (~27 s)
     "tests/test_backend_fortran.py", "tests/test_backend_rust.py", "tests/test_readme_examples.py",

@@ -98,7 +98,7 @@ GROUPS = (
           ("tests/regular_precessions/test_decision_boundaries.py",),
           "regions, existence and the Kovalev-Savchenko verdict of the three families"),
     Group("normal_form", ("runtime/normal_form.py",),
-          ("tests/test_normal_form.py", "tests/test_normal_form_boundaries.py"),
+          ("tests/test_normal_form.py", "tests/test_normal_form_boundaries.py", "tests/test_normal_form_mutants.py"),
           "the linear step, the resonance list and the Kovalev-Savchenko theorem",
           functions=tuple(f"runtime.normal_form.{f}" for f in (
               "check_taylor", "hessian", "_quadratic_roots", "linear_kind", "is_zero_frequency",
