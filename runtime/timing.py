@@ -1,6 +1,10 @@
 """Timing helpers shared by the benchmarks of every paper (``make bench``).
 
   best_time       best wall time of k calls (perf_counter, gc off), after warm-up
+  best_times      the same, with the best CPU time of the process (process_time) beside it
+  load_average    the 1-minute load average and the number of cores (timings on a shared machine)
+  read_test_loop  the wall time of the last full `make test` (recorded by tests/loop_timing.py)
+  run_test_loop   run the full suite as `make test` does, then read its record
   machine_summary one line of machine facts printed with every benchmark
   time_c_driver   seconds per call of a generated C kernel, timed by a small C driver that
                   prints them (compiled with the loader's flags, best of 3 runs)
@@ -27,7 +31,13 @@ import numpy as np
 
 from .loader import REPO_ROOT, find_c_compiler
 
-__all__ = ["best_time", "machine_summary", "time_derive", "time_c_driver"]
+__all__ = ["best_time", "best_times", "load_average", "machine_summary", "time_derive", "time_c_driver",
+           "TEST_LOOP_RECORD", "TEST_LOOP_COMMAND", "read_test_loop", "run_test_loop"]
+
+#: written at the end of every full run of tests/ (tests/loop_timing.py)
+TEST_LOOP_RECORD = REPO_ROOT / "build" / "timings" / "test-loop.json"
+#: the pytest arguments of `make test` (Makefile, target test)
+TEST_LOOP_COMMAND = ("-m", "pytest", "-q", "-rs", "-n", "2", "--dist", "loadgroup", "--durations=10", "tests")
 
 
 def best_time(fn, repeat, warmup=1):
@@ -49,6 +59,60 @@ def best_time(fn, repeat, warmup=1):
         if gc_was:
             gc.enable()
     return best, out
+
+
+def best_times(fn, repeat, warmup=1):
+    """(best wall time [s], best CPU time of the process [s], result of the last call) of
+    ``fn()`` over ``repeat`` calls after ``warmup`` untimed ones, garbage collection disabled.
+    The CPU time (time.process_time: every thread of the process) is what a call costs
+    whatever else the machine runs; the wall time also counts the time the process waited for
+    a core, which on a loaded machine grows with the length of the call."""
+    out = None
+    for _ in range(warmup):
+        out = fn()
+    wall = cpu = float("inf")
+    gc_was = gc.isenabled()
+    gc.disable()
+    try:
+        for _ in range(max(1, int(repeat))):
+            t0, c0 = time.perf_counter(), time.process_time()
+            out = fn()
+            c1, t1 = time.process_time(), time.perf_counter()
+            wall, cpu = min(wall, t1 - t0), min(cpu, c1 - c0)
+    finally:
+        if gc_was:
+            gc.enable()
+    return wall, cpu, out
+
+
+def load_average():
+    """(1-minute load average or None, number of cores): printed with every timing."""
+    try:
+        return os.getloadavg()[0], os.cpu_count()
+    except (OSError, AttributeError):
+        return None, os.cpu_count()
+
+
+def read_test_loop(path=None):
+    """The record of the last full test loop (dict: wall_s, date, tests, counts, exitstatus,
+    commit, environment, load_start, load_end, machine), or None when none is recorded."""
+    import json
+    p = Path(path) if path is not None else TEST_LOOP_RECORD
+    try:
+        rec = json.loads(p.read_text())
+    except (OSError, ValueError):
+        return None
+    return rec if isinstance(rec, dict) and isinstance(rec.get("wall_s"), (int, float)) else None
+
+
+def run_test_loop(python=None):
+    """Run the whole suite as `make test` does (TEST_LOOP_COMMAND, cwd = repository root; its
+    output goes to this process's stderr), then return (exit status, the record it wrote or None)."""
+    t0 = time.time()
+    p = subprocess.run([python or _venv_python(), *TEST_LOOP_COMMAND], cwd=REPO_ROOT,
+                       stdout=sys.stderr, stderr=sys.stderr)
+    fresh = TEST_LOOP_RECORD.is_file() and TEST_LOOP_RECORD.stat().st_mtime >= t0
+    return p.returncode, (read_test_loop() if fresh else None)
 
 
 def _first_line(cmd):

@@ -6,7 +6,10 @@ Scheduling (``make test`` runs ``pytest -n 2 --dist loadgroup``): every test tha
 build (``<prefix>_build`` / ``<prefix>_entries``, or an explicit ``xdist_group("paper:<key>")``)
 is put in that paper's group, so the build is made once, in one worker, and shared by the
 freshness test and the registry tests; every other test is grouped by its module (what
-``--dist loadfile`` did).  The paper groups are scheduled first: they are the longest."""
+``--dist loadfile`` did).  The paper groups are scheduled first: they are the longest.
+
+A full run of tests/ (``make test``) records its wall time in build/timings/test-loop.json for
+``make bench`` (tests/loop_timing.py); a run of a subset records nothing."""
 import pathlib
 import sys
 
@@ -27,6 +30,22 @@ def pytest_terminal_summary(terminalreporter):
     """The same line at the end, where `pytest -q` (make test) shows it."""
     from tests.numerical_environments import describe
     terminalreporter.write_line(describe())
+
+
+def pytest_configure(config):
+    from tests import loop_timing
+    loop_timing.start(config)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """A full run of tests/ records its wall time (tests/loop_timing.py)."""
+    from tests import loop_timing
+    rec = loop_timing.record(session, exitstatus)
+    if rec is not None:
+        tr = session.config.pluginmanager.get_plugin("terminalreporter")
+        if tr is not None:
+            tr.write_line(f"test loop: {rec['wall_s']:.1f} s wall, {rec['tests']} tests "
+                          f"(recorded in build/timings/test-loop.json for `make bench`)")
 
 
 #: fixtures that need a paper's build -> the paper's key

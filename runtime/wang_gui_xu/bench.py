@@ -1,7 +1,7 @@
 """Side-by-side benchmark: generated stability criterion vs. eigenvalues of D (``make bench``).
 
     python -m runtime.wang_gui_xu.bench [--quick] [--json PATH] [--n N] [--n-eig M] [--repeat K]
-                            [--seed S] [--tol T] [--block B] [--no-derive]
+                            [--seed S] [--tol T] [--block B] [--no-derive] [--run-tests]
 
 Everything printed is measured in this one run (nothing is hard-coded):
 
@@ -21,6 +21,17 @@ Everything printed is measured in this one run (nothing is hard-coded):
    eigvals/C and eigvals/numpy against the targets C >= 1000x, numpy >= 50x.
    Diagnostics without target: the raw ctypes call (no wrapper conversions), the numpy
    kernel evaluated in cache-sized blocks, the setup steps.
+   Size sweep of the numpy kernel (issue 21): linearly_stable at 1e3, 4096, 8192, 1e4, 16384,
+   3e4, 1e5, 1e6, 1e7 points (the batch tiled; --quick: up to 1e5), per point: CPU time of
+   the process (time.process_time) and wall time, best of k, and the ratio to eigvals per
+   point measured in the same run with the same clock (eigvals timed before and after the
+   sweep, the faster kept: the ratios are not flattered by a slow moment of eigvals).
+   Targets, judged on CPU time (on a shared machine the wall time of a long call also counts
+   the time spent waiting for a core, which short calls dodge): >= 100x eigvals at every size
+   from 4096 points (below that the fixed cost of the numpy calls dominates: reported, no
+   target), and per-point time within 1.5x of the best one at every size from 1e4 points.
+   The 1-minute load average is printed before and after.  Diagnostic: the per-point time at
+   1e6 points (--quick: 1e5) for several BLOCK sizes.
 2. Operation count (after CSE) of the generated kernels, parsed from the docstrings of the
    generated module and cross-checked against the C header comments.
 3. Wall time of the derivation: cold = ``python -m derive --force --out <fresh tmpdir>``;
@@ -29,8 +40,12 @@ Everything printed is measured in this one run (nothing is hard-coded):
    the no-op is skipped with a message; otherwise it runs with ``--out`` pointing at a
    temporary copy of generated/ (same up-to-date check over the same input tree, so the
    same code path as `make derive`, but a concurrent edit of derive/ cannot make it
-   rewrite generated/).  Targets: cold < 60 s, no-op < 2 s.
+   rewrite generated/).  Targets: cold <= 60 s, no-op <= 2 s.
 4. One-line machine summary (CPU, cores, numpy, compiler).
+5. Budget (issue 21): one summary of the test loop (the wall time of the last full `make test`,
+   recorded by tests/loop_timing.py in build/timings/test-loop.json, with its date; --run-tests
+   runs the suite first to measure it; target <= 180 s), cold and no-op derive, and the numpy
+   sweep, each marked OK or MISS against its target.
 """
 from __future__ import annotations
 
@@ -44,20 +59,34 @@ from pathlib import Path
 import numpy as np
 
 from ..loader import REPO_ROOT, find_c_compiler
-from ..timing import best_time, format_scalar_table, machine_summary, scalar_call_table, time_derive
+from ..timing import (best_time, best_times, format_scalar_table, load_average, machine_summary,
+                      read_test_loop, run_test_loop, scalar_call_table, time_derive)
 from . import constants as C
 from .ckernels import load_c, load_python
 from .inertia import inertia_from_sigmas, physical_mask
 from .orbit import solve_Re
 
-__all__ = ["main", "run", "make_batch", "best_time", "op_counts", "machine_summary",
-           "TARGET_C", "TARGET_NUMPY", "TARGET_DERIVE_COLD_S", "TARGET_DERIVE_NOOP_S"]
+__all__ = ["main", "run", "make_batch", "best_time", "op_counts", "machine_summary", "size_sweep",
+           "budget", "TARGET_C", "TARGET_NUMPY", "TARGET_DERIVE_COLD_S", "TARGET_DERIVE_NOOP_S",
+           "TARGET_TEST_LOOP_S", "SWEEP_SIZES", "TARGET_SWEEP_RATIO", "TARGET_SWEEP_FLAT"]
 
 #: Targets of the issue: per-point speed-up over batched eigvals, derive wall times.
 TARGET_C = 1000.0
 TARGET_NUMPY = 50.0
 TARGET_DERIVE_COLD_S = 60.0
 TARGET_DERIVE_NOOP_S = 2.0
+#: the whole suite, `make test` (issue 21)
+TARGET_TEST_LOOP_S = 180.0
+
+#: The numpy size sweep (issue 21): sizes, and the targets on the per-point CPU time: at least
+#: TARGET_SWEEP_RATIO x eigvals from SWEEP_RATIO_FROM points on, within TARGET_SWEEP_FLAT x the
+#: best per-point time of the sizes from SWEEP_FLAT_FROM points on.
+SWEEP_SIZES = (1000, 4096, 8192, 10_000, 16384, 30_000, 100_000, 1_000_000, 10_000_000)
+QUICK_SWEEP_SIZES = tuple(n for n in SWEEP_SIZES if n <= 100_000)
+TARGET_SWEEP_RATIO = 100.0
+SWEEP_RATIO_FROM = 4096
+TARGET_SWEEP_FLAT = 1.5
+SWEEP_FLAT_FROM = 10_000
 
 FULL = dict(n=200_000, n_eig=20_000, repeat=5)
 QUICK = dict(n=20_000, n_eig=2_000, repeat=1)
@@ -123,7 +152,7 @@ def op_counts(py_module, header_path):
 # ------------------------------------------------------------------------------ the bench
 
 def run(n, n_eig, repeat, seed=0, tol=1e-8, block=16384, derive=True, quick=False,
-        progress=None):
+        progress=None, run_tests=False):
     """Run every measurement; return the result dict (what --json writes)."""
     say = progress or (lambda msg: None)
     py = load_python()
@@ -179,8 +208,9 @@ def run(n, n_eig, repeat, seed=0, tol=1e-8, block=16384, derive=True, quick=Fals
     Omega = np.sqrt(py.omega_e_squared(*sub))
     D = np.ascontiguousarray(py.system_matrix(mu_s, Omega, Re_s, eps_s, m_s, Ixx_s, Iyy_s, Izz_s))
     t_build = time.perf_counter() - t0
-    s, ev = best_time(lambda: np.linalg.eigvals(D), repeat)
+    s, s_cpu, ev = best_times(lambda: np.linalg.eigvals(D), repeat)
     t["eigvals"] = s / n_eig * 1e9
+    t["eigvals_cpu"] = s_cpu / n_eig * 1e9
     t["setup_system_matrix"] = t_build / n_eig * 1e9
     t["setup_solve_Re"] = meta["solve_Re_s"] / N * 1e9
 
@@ -233,7 +263,8 @@ def run(n, n_eig, repeat, seed=0, tol=1e-8, block=16384, derive=True, quick=Fals
         "machine": machine_summary(),
     }
     say("size sweep of the numpy kernel (per point, peak extra memory) ...")
-    res["size_sweep"] = size_sweep(py, args, t.get("eigvals"), quick=quick)
+    res["size_sweep"] = size_sweep(py, args, lambda k: best_times(lambda: np.linalg.eigvals(D), k),
+                                   n_eig, (t["eigvals"], t["eigvals_cpu"]), quick=quick)
     say("scalar calls ...")
     rows, per_op = scalar_call_table("wang_gui_xu")
     res["scalar_calls"] = {"rows": rows, "plain_float_op_s": per_op}
@@ -242,34 +273,61 @@ def run(n, n_eig, repeat, seed=0, tol=1e-8, block=16384, derive=True, quick=Fals
         d = time_derive()
         d["target_cold_s"] = TARGET_DERIVE_COLD_S
         d["target_noop_s"] = TARGET_DERIVE_NOOP_S
-        d["cold_pass"] = bool(d["cold_s"] is not None and d["cold_s"] < TARGET_DERIVE_COLD_S)
+        d["cold_pass"] = bool(d["cold_s"] is not None and d["cold_s"] <= TARGET_DERIVE_COLD_S)
         d["noop_pass"] = (None if d["noop_s"] is None
-                          else bool(d["noop_s"] < TARGET_DERIVE_NOOP_S))
+                          else bool(d["noop_s"] <= TARGET_DERIVE_NOOP_S))
         res["derive"] = d
     else:
         res["derive"] = None
+    if run_tests:
+        say("running the whole suite (as `make test`) to measure the test loop ...")
+        status, rec = run_test_loop()
+        if rec is None:
+            say(f"the suite ended with exit status {status} and recorded no time")
+    res["test_loop"] = read_test_loop()
+    res["budget"] = budget(res, res["test_loop"])
     return res
 
 
-def size_sweep(py, args, eig_ns, quick=False):
-    """numpy linearly_stable at 1e2 .. 1e7 points (inputs: the batch tiled): ns per point, peak
-    extra memory (tracemalloc peak minus the output) and the speed-up over batched eigvals; and
-    the per-point time at 1e6 points for several BLOCK sizes (the module's own blocking)."""
+def size_sweep(py, args, eig_times, n_eig, eig_before, quick=False):
+    """numpy linearly_stable at SWEEP_SIZES points (--quick: up to 1e5; inputs: the batch tiled):
+    per point the best CPU (process_time) and wall time, the peak extra memory (tracemalloc
+    peak minus the output) and the ratios to eigvals per point with the same clock.  eigvals:
+    ``eig_before`` (wall, cpu ns/point of the run) and ``eig_times(k)`` (best of k, seconds for
+    ``n_eig`` points) measured again after the sweep; the faster of each clock is used.  Then
+    the per-point time at 1e6 points (--quick: 1e5) for several BLOCK sizes."""
     import tracemalloc
-    sizes = [10 ** k for k in range(2, 6 if quick else 8)]
+    load0 = load_average()
+    sizes = QUICK_SWEEP_SIZES if quick else SWEEP_SIZES
+    budget_s = 0.2 if quick else 1.0              # timed seconds per size (at least 3 calls)
     rows = []
     for n in sizes:
         big = [np.resize(a, n) for a in args]
-        rep = 5 if n <= 10 ** 5 else (2 if n <= 10 ** 6 else 1)
-        tt, out = best_time(lambda: py.linearly_stable(*big), rep)
+        t0 = time.perf_counter()
+        py.linearly_stable(*big)                  # warm-up, and the length of one call
+        one = time.perf_counter() - t0
+        rep = max(3, min(50, int(budget_s / max(one, 1e-9))))
+        wall, cpu, out = best_times(lambda: py.linearly_stable(*big), rep, warmup=0)
         tracemalloc.start()
         out = py.linearly_stable(*big)
         peak = tracemalloc.get_traced_memory()[1] - out.nbytes
         tracemalloc.stop()
-        ns = tt / n * 1e9
-        rows.append({"n": n, "ns_per_point": ns, "peak_extra_bytes": int(peak),
-                     "eigvals_over_numpy": (eig_ns / ns) if eig_ns else None})
+        rows.append({"n": n, "repeat": rep, "ns_per_point": cpu / n * 1e9, "wall_ns_per_point": wall / n * 1e9,
+                     "peak_extra_bytes": int(peak)})
         del big, out
+    w, c, _ = eig_times(1 if quick else 3)
+    eig_wall = min(eig_before[0], w / n_eig * 1e9)
+    eig_cpu = min(eig_before[1], c / n_eig * 1e9)
+    flat = [r["ns_per_point"] for r in rows if r["n"] >= SWEEP_FLAT_FROM]
+    best = min(flat) if flat else None
+    for r in rows:
+        r["eigvals_over_numpy"] = eig_cpu / r["ns_per_point"]
+        r["eigvals_over_numpy_wall"] = eig_wall / r["wall_ns_per_point"]
+        r["ratio_pass"] = bool(r["eigvals_over_numpy"] >= TARGET_SWEEP_RATIO) if r["n"] >= SWEEP_RATIO_FROM else None
+        r["over_best"] = r["ns_per_point"] / best if r["n"] >= SWEEP_FLAT_FROM else None
+        r["flat_pass"] = bool(r["over_best"] <= TARGET_SWEEP_FLAT) if r["over_best"] is not None else None
+        checks = [x for x in (r["ratio_pass"], r["flat_pass"]) if x is not None]
+        r["pass"] = all(checks) if checks else None
     nb = 10 ** 5 if quick else 10 ** 6
     big = [np.resize(a, nb) for a in args]
     blocks = {}
@@ -277,10 +335,51 @@ def size_sweep(py, args, eig_ns, quick=False):
     try:
         for b in (2048, 4096, 8192, 16384, 32768, 65536):
             py.BLOCK = b
-            blocks[b] = best_time(lambda: py.linearly_stable(*big), 2)[0] / nb * 1e9
+            blocks[b] = best_times(lambda: py.linearly_stable(*big), 1 if quick else 2)[1] / nb * 1e9
     finally:
         py.BLOCK = saved
-    return {"rows": rows, "block_ns_per_point": blocks, "default_block": saved, "block_test_n": nb}
+    return {"rows": rows, "eigvals_ns_per_point": eig_cpu, "eigvals_wall_ns_per_point": eig_wall,
+            "load_before": load0[0], "load_after": load_average()[0], "cores": load0[1],
+            "block_ns_per_point": blocks, "default_block": saved, "block_test_n": nb,
+            "pass": all(r["pass"] for r in rows if r["pass"] is not None)}
+
+
+def budget(res, test_loop):
+    """The budget summary (issue 21): [(item, value text, target text, pass or None, note)]."""
+    items = []
+    if test_loop is None:
+        items.append(("make test (full tests/)", "none recorded", f"<= {TARGET_TEST_LOOP_S:g} s", None,
+                      "run `make test` (it records its wall time) or `python -m runtime.wang_gui_xu.bench --run-tests`"))
+    else:
+        c = test_loop.get("counts", {})
+        note = (f"recorded {test_loop.get('date')}, {test_loop.get('tests')} tests"
+                + (f", {c.get('failed')} failed" if c.get("failed") else "")
+                + (f", commit {test_loop['commit']}" if test_loop.get("commit") else "")
+                + (f", load {test_loop['load_start']} -> {test_loop['load_end']}"
+                   if test_loop.get("load_start") is not None else ""))
+        items.append(("make test (full tests/)", f"{test_loop['wall_s']:.1f} s", f"<= {TARGET_TEST_LOOP_S:g} s",
+                      bool(test_loop["wall_s"] <= TARGET_TEST_LOOP_S), note))
+    d = res.get("derive")
+    if d is None:
+        items.append(("cold derive", "not measured (--no-derive)", f"<= {TARGET_DERIVE_COLD_S:g} s", None, ""))
+        items.append(("no-op derive", "not measured (--no-derive)", f"<= {TARGET_DERIVE_NOOP_S:g} s", None, ""))
+    else:
+        items.append(("cold derive", f"{d['cold_s']:.1f} s", f"<= {TARGET_DERIVE_COLD_S:g} s", d["cold_pass"],
+                      "python -m derive --force --out <tmpdir>"))
+        items.append(("no-op derive", "skipped" if d["noop_s"] is None else f"{d['noop_s']:.2f} s",
+                      f"<= {TARGET_DERIVE_NOOP_S:g} s", d["noop_pass"], d["noop_skipped"] or ""))
+    sw = res.get("size_sweep")
+    if sw:
+        for r in sw["rows"]:
+            target = (f">= {TARGET_SWEEP_RATIO:g}x" if r["ratio_pass"] is not None else "no target")
+            if r["flat_pass"] is not None:
+                target += f", <= {TARGET_SWEEP_FLAT:g}x best"
+            value = f"{r['ns_per_point']:.1f} ns/pt, {_fmt_ratio(r['eigvals_over_numpy'])}"
+            if r["over_best"] is not None:
+                value += f", {r['over_best']:.2f}x best"
+            items.append((f"numpy {r['n']:,} points", value, target, r["pass"],
+                          "fixed cost of a numpy call" if r["pass"] is None else ""))
+    return items
 
 
 # ------------------------------------------------------------------------------ report
@@ -362,20 +461,7 @@ def report(res) -> str:
     sw = res.get("size_sweep")
     if sw:
         L.append("")
-        L.append("numpy linearly_stable by input size (module blocking, BLOCK = %d; target >= 100x eigvals "
-                 "at >= 1e4 points)" % sw["default_block"])
-        L.append(f"  {'points':>10} {'ns/point':>10} {'peak extra memory':>18} {'vs eigvals':>11}")
-        for row in sw["rows"]:
-            ratio = row["eigvals_over_numpy"]
-            verdict = "" if row["n"] < 10 ** 4 or ratio is None else ("  PASS" if ratio >= 100 else "  MISS")
-            L.append(f"  {row['n']:>10,} {row['ns_per_point']:>10.1f} {row['peak_extra_bytes'] / 2 ** 20:>15.2f} MiB "
-                     f"{_fmt_ratio(ratio):>11}{verdict}")
-        best = min(sw["block_ns_per_point"].values())
-        L.append(f"  block size at {sw['block_test_n']:,} points: " + ", ".join(
-            f"{b}: {v:.1f}" for b, v in sw["block_ns_per_point"].items()) + " ns/point")
-        largest = sw["rows"][-1]
-        L.append(f"  {largest['n']:,} points vs the best block size: {largest['ns_per_point'] / best:.2f}x "
-                 f"(target <= 1.5x)  {'PASS' if largest['ns_per_point'] <= 1.5 * best else 'MISS'}")
+        L += sweep_report(sw, res["config"]["quick"])
     sc = res.get("scalar_calls")
     if sc:
         L.append("")
@@ -403,7 +489,46 @@ def report(res) -> str:
     m = res["machine"]
     L.append(f"machine: {m['cpu']} ({m['cores']} cores, {m['machine']}); python {m['python']}; "
              f"numpy {m['numpy']}; cc: {m['cc']}")
+    if res.get("budget") is not None:
+        L.append("")
+        L += budget_report(res["budget"], res)
     return "\n".join(L)
+
+
+def _load_text(x, cores):
+    return f"load {'n/a' if x is None else f'{x:.2f}'} on {cores} cores"
+
+
+def sweep_report(sw, quick=False):
+    L = [f"numpy linearly_stable by input size (module blocking, BLOCK = {sw['default_block']}); "
+         f"{_load_text(sw['load_before'], sw['cores'])} before, {sw['load_after']:.2f} after"
+         + ("  [--quick: sizes up to 1e5]" if quick else ""),
+         f"  targets on the CPU time per point: >= {TARGET_SWEEP_RATIO:g}x eigvals from {SWEEP_RATIO_FROM} points, "
+         f"<= {TARGET_SWEEP_FLAT:g}x the best from {SWEEP_FLAT_FROM:,} points; eigvals "
+         f"{sw['eigvals_ns_per_point']:,.0f} ns/point CPU, {sw['eigvals_wall_ns_per_point']:,.0f} wall",
+         f"  {'points':>10} {'CPU ns/pt':>10} {'vs eigvals':>11} {'vs best':>8} {'wall ns/pt':>11} "
+         f"{'vs eigvals':>11} {'peak extra':>11}  verdict"]
+    for r in sw["rows"]:
+        verdict = "no target (fixed cost of a numpy call)" if r["pass"] is None else ("OK" if r["pass"] else "MISS")
+        vb = "" if r["over_best"] is None else f"{r['over_best']:.2f}x"
+        L.append(f"  {r['n']:>10,} {r['ns_per_point']:>10.1f} {_fmt_ratio(r['eigvals_over_numpy']):>11} {vb:>8} "
+                 f"{r['wall_ns_per_point']:>11.1f} {_fmt_ratio(r['eigvals_over_numpy_wall']):>11} "
+                 f"{r['peak_extra_bytes'] / 2 ** 20:>7.2f} MiB  {verdict}")
+    L.append(f"  block size at {sw['block_test_n']:,} points (CPU ns/point): " + ", ".join(
+        f"{b}: {v:.1f}" for b, v in sw["block_ns_per_point"].items()))
+    return L
+
+
+def budget_report(items, res):
+    L = ["budget (issue 21): the test loop, the derivation and the numpy sweep against their targets"]
+    for name, value, target, ok, note in items:
+        L.append((f"  {name:<24} {value:<34} {target:<22} {'n/a' if ok is None else 'OK' if ok else 'MISS':<5}"
+                  + (f" {note}" if note else "")).rstrip())
+    sw = res.get("size_sweep")
+    if sw:
+        L.append(f"  (numpy: CPU time per point, ratio to eigvals with the same clock; "
+                 f"{_load_text(sw['load_before'], sw['cores'])} during the sweep)")
+    return L
 
 
 def _jsonable(x):
@@ -432,6 +557,9 @@ def main(argv=None):
     ap.add_argument("--block", type=int, default=16384,
                     help="block size of the blocked numpy diagnostic (default 16384)")
     ap.add_argument("--no-derive", action="store_true", help="skip the derive timings")
+    ap.add_argument("--run-tests", action="store_true",
+                    help="run the whole suite first (as `make test`, ~3 min) to measure the test loop; "
+                         "otherwise the budget reports the time the last full `make test` recorded")
     a = ap.parse_args(argv)
     base = QUICK if a.quick else FULL
     n = a.n if a.n is not None else base["n"]
@@ -444,7 +572,7 @@ def main(argv=None):
         print(f"[bench] {msg}", file=sys.stderr, flush=True)
 
     res = run(n, n_eig, repeat, seed=a.seed, tol=a.tol, block=a.block,
-              derive=not a.no_derive, quick=a.quick, progress=progress)
+              derive=not a.no_derive, quick=a.quick, progress=progress, run_tests=a.run_tests)
     print(report(res))
     if a.json:
         Path(a.json).write_text(json.dumps(_jsonable(res), indent=2, sort_keys=True) + "\n")
