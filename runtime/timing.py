@@ -37,7 +37,8 @@ __all__ = ["best_time", "best_times", "load_average", "machine_summary", "time_d
 #: written at the end of every full run of tests/ (tests/loop_timing.py)
 TEST_LOOP_RECORD = REPO_ROOT / "build" / "timings" / "test-loop.json"
 #: the pytest arguments of `make test` (Makefile, target test)
-TEST_LOOP_COMMAND = ("-m", "pytest", "-q", "-rs", "-n", "2", "--dist", "loadgroup", "--durations=10", "tests")
+TEST_LOOP_COMMAND = ("-m", "pytest", "-q", "-rs", "-n", "2", "--dist", "loadgroup", "--durations=10", "tests",
+                     "--ignore=tests/mutation")
 
 
 def best_time(fn, repeat, warmup=1):

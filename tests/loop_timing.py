@@ -1,7 +1,8 @@
 """The wall time of the test loop (``make test``), recorded for ``make bench``'s budget line.
 
-At the end of a *full* run of tests/ (every test of the directory: no node ids, no -k/-m, no
---deselect/--ignore, no --lf/--sw, not stopped early by -x/--maxfail) the controlling process
+At the end of a *full* run of tests/ (what `make test` runs: every test of the directory but
+tests/mutation, which `make mutation-check` runs; no node ids, no -k/-m, no --deselect, no other
+--ignore, no --lf/--sw, not stopped early by -x/--maxfail) the controlling process
 (not an xdist worker) writes build/timings/test-loop.json (``runtime.timing.TEST_LOOP_RECORD``):
 the wall time from pytest's start to the end of the session, the date, the numbers of tests and
 failures, the exit status, the numerical environment, the git commit, the load average and the
@@ -18,6 +19,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 TESTS = ROOT / "tests"
+#: the directories `make test` leaves out (Makefile, target test: --ignore=tests/mutation)
+MAKE_TEST_IGNORES = frozenset({TESTS / "mutation"})
 
 #: set at pytest_configure of the controlling process
 _START = {}
@@ -44,16 +47,23 @@ def is_full_run(config, session=None):
     for name in ("keyword", "markexpr"):
         if getattr(o, name, None):
             return False
-    for name in ("deselect", "ignore", "ignore_glob", "lf", "stepwise"):
+    for name in ("deselect", "ignore_glob", "lf", "stepwise"):
         if getattr(o, name, None):
             return False
+    base = Path(str(config.invocation_params.dir))
+    try:
+        ignored = {(base / p).resolve() for p in (getattr(o, "ignore", None) or [])}
+    except OSError:
+        return False
+    if not ignored <= MAKE_TEST_IGNORES:
+        return False
     if getattr(o, "exitfirst", False) or (getattr(o, "maxfail", 0) or 0) > 0:
         return False
     args = list(config.args)
     if not args or any("::" in a for a in args):
         return False
     try:
-        paths = {(Path(str(config.invocation_params.dir)) / a).resolve() for a in args}
+        paths = {(base / a).resolve() for a in args}
     except OSError:
         return False
     if paths != {TESTS}:
