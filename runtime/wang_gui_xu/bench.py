@@ -473,7 +473,7 @@ def report(res) -> str:
         L.append("derivation wall time (subprocess, venv python, cwd = repo root):")
         ident = d["cold_identical_to_generated"]
         L.append(f"  cold  python -m derive --force --out <fresh tmpdir> : {d['cold_s']:7.2f} s   "
-                 f"target < {d['target_cold_s']:g} s  {_pf(d['cold_pass'])}"
+                 f"target <= {d['target_cold_s']:g} s  {_pf(d['cold_pass'])}"
                  f"   (output identical to generated/: "
                  f"{'n/a' if ident is None else 'yes' if ident else 'NO'})")
         if d["noop_s"] is None:
@@ -481,7 +481,7 @@ def report(res) -> str:
         else:
             runs = ", ".join(f"{x:.2f}" for x in d["noop_runs_s"])
             L.append(f"  no-op python -m derive (2nd of {len(d['noop_runs_s'])}: {runs} s)"
-                     f"       : {d['noop_s']:7.2f} s   target < {d['target_noop_s']:g} s  "
+                     f"       : {d['noop_s']:7.2f} s   target <= {d['target_noop_s']:g} s  "
                      f"{_pf(d['noop_pass'])}")
             L.append("        (run with --out on a copy of the up-to-date generated/, "
                      "so generated/ itself is never written)")
