@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import functools
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -555,13 +556,17 @@ def test_the_tolerance_reaches_every_rule():
     """A wider tol widens every band the same way in the scalar verdict and in classify: at a point
     1e-5 (relative) off the 1:2 resonance the default tol decides (stable), tol = 1e-4 lists the
     resonance (undecided); at a point 1e-5 off D0 = 0 likewise."""
-    line, lo, hi = next((ln, a, b) for ln, a, b in crossings("resonance2") if ln[0] == "cylindrical")
-    for kind, (line, lo, hi) in (("resonance2", (line, lo, hi)), ("D0", crossings("D0")[0])):
+    checked = set()
+    for kind, (line, lo, hi) in [("resonance2", c) for c in crossings("resonance2") if c[0][0] == "cylindrical"] + \
+            [("D0", c) for c in crossings("D0")]:
+        if kind in checked:
+            continue
         x = solve(line, lo, hi, kind, 1e-5)
         a, b = point(line, x)
         v1, v2 = V.verdict(line[0], a, b), V.verdict(line[0], a, b, tol=1e-4)
-        if v1.region != "gyroscopic":
+        if v1.region != "gyroscopic":      # the energy region decides without these rules
             continue
+        checked.add(kind)
         assert v1.stable is True and v2.stable is None, (kind, v1.reason, v2.reason)
         data = V.kernel_data(line[0], np.array([a]), np.array([b]))
         if kind == "resonance2":       # the scalar verdict's list too (the reason names it)
@@ -571,6 +576,7 @@ def test_the_tolerance_reaches_every_rule():
         assert V.classify(data)[1].tolist() == [1] and V.classify(data, tol=1e-4)[1].tolist() == [-1]
         # bound: decision band -- as above (the point lies 1e-5 off the boundary, inside tol = 1e-4)
         assert V.conditions(data, tol=1e-4)["resonant" if kind == "resonance2" else "d0zero"].tolist() == [True]
+    assert checked == {"resonance2", "D0"}
 
 
 def _crafted(monkeypatch, **fields):
@@ -646,6 +652,94 @@ def test_backend_is_checked():
     a = V.verdict("conical", 1.4, 0.5, backend="c")
     # exact: the C and numpy kernels print the same expression trees (test_all_kernels: bit for bit)
     assert a == V.verdict("conical", 1.4, 0.5)
+
+
+def test_input_checks_return_floats_and_name_the_first_bad_value():
+    """check_alpha / check_beta: a scalar in, a Python float out; an array (of ints, Fractions) in, a
+    float array out; the message names the first offending entry, not the first entry."""
+    from fractions import Fraction
+    for check in (V.check_alpha, V.check_beta):
+        # exact: types, not values (0.5 is exact in float32)
+        assert type(check(1)) is float and type(check(np.float32(0.5))) is float
+        a = check([1, Fraction(1, 2)])
+        # exact: 1 and 1/2 are floats
+        assert a.dtype == np.float64 and a.tolist() == [1.0, 0.5]
+    for values, msg in (([0.5, -1.0], "alpha = C/A must be finite and positive, got -1.0"),
+                        ([1.0, 2.0, 2.5], "alpha = C/A must be <= 2 for a rigid body (C <= A + B = 2A), got 2.5"),
+                        ([1.5, math.inf], "alpha = C/A must be finite and positive, got inf")):
+        with pytest.raises(V.InputError) as err:
+            V.check_alpha(np.array(values))
+        assert str(err.value) == msg
+    for values, msg in (([1.0, math.nan, math.inf], "beta must be finite, got nan"),
+                        ([1.0, 2.0, -math.inf], "beta must be finite, got -inf")):
+        with pytest.raises(V.InputError) as err:
+            V.check_beta(np.array(values))
+        assert str(err.value) == msg
+    with pytest.raises(V.InputError) as err:
+        V.kernel_data("cylindrical", np.array([1.0, 1.5]), np.array([0.5, math.nan]))
+    assert str(err.value) == "beta must be finite, got nan"
+
+
+def test_cos_theta0_shapes_types_and_the_singular_alpha():
+    """cos theta0 broadcasts alpha against beta (the cylindrical ones as well), is float for int or
+    Fraction inputs, and is inf / nan at alpha = 4/3 (hyperboloidal) without a warning."""
+    from fractions import Fraction
+    for family in V.FAMILIES:
+        for a, b, shape in ((np.ones(3), 0.5, (3,)), (0.5, np.ones(3), (3,)), (np.ones((2, 1)), np.ones(3), (2, 3))):
+            assert np.shape(V.cos_theta0(family, a, b)) == shape, (family, shape)
+        assert V.cos_theta0(family, [Fraction(1, 2)], [Fraction(1, 2)]).dtype == np.float64
+        assert V.cos_theta0(family, np.array([1]), np.array([0])).dtype == np.float64
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        # exact: 4 - 3 * (4/3) is 0.0 in binary64 (3 * 1.3333333333333333 rounds to 4)
+        c = V.cos_theta0("hyperboloidal", np.array([4 / 3, 4 / 3]), np.array([1.0, 0.0]))
+    assert math.isinf(c[0]) and math.isnan(c[1])
+
+
+def test_kernel_data_paths(monkeypatch):
+    """One point with backend python: the plain-float path (the kernel called with floats); arrays:
+    the array path; backend c: the compiled kernels, for one point too; mixed array / float inputs
+    broadcast.  Points where the family does not exist, or the kernel is undefined (c < 0), give
+    NaN without a warning (no arccos outside [-1, 1], no sqrt of a negative number warned)."""
+    from runtime.regular_precessions import ckernels
+    calls = []
+    real_c = ckernels.normal_form
+    monkeypatch.setattr(ckernels, "normal_form", lambda *a: calls.append("c") or real_c(*a))
+    rp = V._rp()
+
+    class Spy:
+        def __getattr__(self, name):
+            fn = getattr(rp, name)
+            return lambda *a: calls.append(("py", type(a[0]).__name__)) or fn(*a)
+    monkeypatch.setattr(V, "_rp", lambda: Spy())
+    one = V.kernel_data("conical", 1.4, 0.5)
+    assert calls == [("py", "float")] and all(type(v) is np.float64 for v in one.values())
+    calls.clear()
+    V.kernel_data("conical", np.array([1.4]), np.array([0.5]))
+    assert calls == [("py", "ndarray")]
+    calls.clear()
+    c_one = V.kernel_data("conical", 1.4, 0.5, backend="c")
+    assert calls == ["c"]
+    # exact: the C and numpy kernels print the same expression trees (test_all_kernels: bit for bit)
+    assert {k: float(v) for k, v in c_one.items()} == {k: float(v) for k, v in one.items()}
+    calls.clear()
+    mixed = V.kernel_data("conical", np.array([1.4, 0.9]), 0.5)
+    assert calls == [("py", "ndarray")] and mixed["b"].shape == (2,)
+    # exact: the same kernel on the same floats, elementwise
+    assert float(mixed["b"][0]) == float(one["b"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for backend in V.BACKENDS:
+            # alpha beta = 1.8 and -1.8: no conical precession; the kernel's frequencies undefined
+            # (NaN: sqrt of a negative number) at b < 0 (cylindrical 0.3, 0.1; hyperboloidal 1.9,
+            # 0.2), b^2 < 4c (cylindrical 0.5, 0.5) and c < 0 (conical 0.5, 1.0: omega2)
+            d = V.kernel_data("conical", np.array([1.8, 1.8, 1.4]), np.array([1.0, -1.0, 0.5]), backend=backend)
+            assert np.isnan(d["b"][:2]).all() and not np.isnan(d["b"][2])
+            for family, a, b in (("cylindrical", 0.3, 0.1), ("hyperboloidal", 1.9, 0.2), ("conical", 1.8, 1.0),
+                                 ("cylindrical", 0.5, 0.5), ("conical", 0.5, 1.0)):
+                for d in (V.kernel_data(family, a, b, backend=backend),
+                          V.kernel_data(family, np.array([a]), np.array([b]), backend=backend)):
+                    assert np.isnan(d["omega2"]).all()
 
 
 BAD = [
