@@ -15,7 +15,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.requirements-installed
 DEV_STAMP := $(VENV)/.dev-requirements-installed
 
-.PHONY: derive derive-force test figures bench accuracy clean venv run mutation mutation-check
+.PHONY: test-fortran-O2 derive derive-force test figures bench accuracy clean venv run mutation mutation-check
 
 # The pinned requirements and the development tools (requirements-dev.txt: mutmut).
 venv: $(STAMP) $(DEV_STAMP)
@@ -42,6 +42,11 @@ derive-force: $(STAMP)
 # mutation driver's own tests) runs in `make mutation-check`, which .ci/run calls after this.
 test: $(STAMP)
 	$(PY) -m pytest -q -rs -n 2 --dist loadgroup --durations=10 tests --ignore=tests/mutation
+
+# The Fortran backend's tests with the modules compiled at -O2, the flags their headers document
+# (make test compiles them at -O0: the same bits, 15x faster to compile; .ci/run runs this too).
+test-fortran-O2: $(STAMP)
+	SATSTAB_FORTRAN_OPT=-O2 $(PY) -m pytest -q -rs -n 2 --dist loadgroup -p no:cacheprovider tests/test_backend_fortran.py
 
 # The papers, in the order of common/papers.py (the one list of papers); expanded in the
 # recipes, after the venv exists.

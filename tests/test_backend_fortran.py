@@ -14,9 +14,11 @@ $SATSTAB_GENERATED_DIR (runtime/loader.py), for the C sources as well.
 Why bit for bit: the Fortran and the C are printed from the same kernel model by printers that
 share the operation order (derive/core/backends/printing.py), both are compiled without
 contraction (-ffp-contract=off) or reassociation (no -ffast-math), and both call glibc's libm
-(the driver inherits this process's environment, so glibc picks the same sin/cos variant).  The
-module is compiled with the flags its header documents (-O2): -O0 and -O1 give the same bits
-(IEEE operations and scalar libm calls are the same at every level; without -ffast-math GCC
+(the driver inherits this process's environment, so glibc picks the same sin/cos variant).
+Optimisation level: $SATSTAB_FORTRAN_OPT, -O0 in `make test` (gfortran compiles the de Moraes
+module in 1 s at -O0, 16 s at -O2), -O2 -- the flags the module's header documents -- in
+`make test-fortran-O2`, which .ci/run also runs: every assertion here holds at both levels.
+IEEE operations and scalar libm calls are the same at every level (without -ffast-math GCC
 applies only value-preserving transformations), but a vectorised loop would call glibc's vector
 sin/cos (libmvec: gfortran pre-includes math-vector-fortran.h) -- measured at -O3: rp
 conical_beta differs from C -- so the objects are also checked to call no libmvec function.
@@ -47,7 +49,11 @@ from tests.test_all_kernels import BOUND, c_batch, manifest_cases, manifest_pape
 
 BUILD_DIR = REPO_ROOT / "build" / "fortran"
 #: the flags the generated modules' headers state they compile warning-free with
-MODULE_FLAGS = ("-std=f2008", "-Wall", "-Wextra", "-Werror", "-pedantic", "-ffp-contract=off", "-O2")
+#: the module's optimisation level (module docstring): -O0 in make test, -O2 in make test-fortran-O2
+OPT = os.environ.get("SATSTAB_FORTRAN_OPT", "-O0")
+if OPT not in ("-O0", "-O1", "-O2"):
+    raise ValueError(f"SATSTAB_FORTRAN_OPT must be -O0, -O1 or -O2 (-O3 vectorises: libmvec), got {OPT!r}")
+MODULE_FLAGS = ("-std=f2008", "-Wall", "-Wextra", "-Werror", "-pedantic", "-ffp-contract=off", OPT)
 #: the test's driver program: no optimisation needed (it only moves data)
 DRIVER_FLAGS = ("-std=f2008", "-ffp-contract=off", "-O0")
 N_POINTS = 300          # per kernel, for the bitwise comparisons
