@@ -25,6 +25,8 @@ Commands:
     python -m tools.mutation check
         (CI, fast, runs no test) every entry of tests/mutation/equivalent/<group>.md names a mutant that
         still exists, with the same mutated line; exit 1 otherwise
+    python -m tools.mutation report
+        the score table of every group from the results of earlier runs (no test is run)
     python -m tools.mutation list GROUP
         every mutant of the group's modules with its mutated line (what ``check`` compares)
 
@@ -376,6 +378,39 @@ def run(groups, max_children, mutant_globs, keep, out=sys.stdout) -> int:
     return 1 if bad else 0
 
 
+def report(out=sys.stdout) -> int:
+    """The score table of every group from mutmut's results in its scratch copy (no test is run):
+    what ``run`` prints, for all groups at once, after runs made separately (the run time of each
+    group from build/mutation/summary.json where recorded).  Exit 1 if a mutant is neither killed
+    nor listed as equivalent, or a group has no results."""
+    equivalent = {e.name for e in read_equivalent()}
+    seconds = {}
+    if (SCRATCH / "summary.json").exists():
+        seconds = {p: s.get("seconds") for p, s in json.loads((SCRATCH / "summary.json").read_text()).items()}
+    lines = ["| module | mutants | killed | timeout | equivalent | not killed | score | group run [s] |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    bad = 0
+    for g in GROUPS:
+        for path, statuses in _results(SCRATCH / g.name, g).items():
+            if not statuses:
+                lines.append(f"| `{path}` | not run | | | | | | |")
+                bad += 1
+                continue
+            c = {}
+            for name, st in statuses.items():
+                st = "equivalent" if st == "survived" and name in equivalent else st
+                st = "killed" if st in ("caught by type check", "segfault") else st
+                c[st] = c.get(st, 0) + 1
+            left = len(statuses) - c.get("killed", 0) - c.get("timeout", 0) - c.get("equivalent", 0)
+            bad += left
+            score = 1 - left / len(statuses)
+            sec = seconds.get(path)
+            lines.append(f"| `{path}` | {len(statuses)} | {c.get('killed', 0)} | {c.get('timeout', 0)} | "
+                         f"{c.get('equivalent', 0)} | {left} | {100 * score:.1f} % | {'' if sec is None else f'{sec:.0f}'} |")
+    print("\n".join(lines), file=out)
+    return 1 if bad else 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m tools.mutation", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -385,11 +420,14 @@ def main(argv=None) -> int:
     r.add_argument("--mutants", nargs="+", default=[], metavar="GLOB", help="only these mutants (mutmut name globs)")
     r.add_argument("--keep", action="store_true", help="keep mutmut's earlier results in the scratch copy")
     sub.add_parser("check", help="the equivalent list names only mutants that exist (CI)")
+    sub.add_parser("report", help="the score table of every group from the results of earlier runs")
     ls_ = sub.add_parser("list", help="the mutants of a group with their mutated lines")
     ls_.add_argument("group", choices=sorted(GROUP_BY_NAME))
     args = ap.parse_args(argv)
     if args.cmd == "check":
         return check()
+    if args.cmd == "report":
+        return report()
     if args.cmd == "list":
         group = GROUP_BY_NAME[args.group]
         for path in group.modules:
