@@ -255,3 +255,105 @@ def test_printed_resonance_curves_pass_through_the_kernels_resonances(family, k)
                     assert lo * hi < 0, (family, k, a, lo, hi)
                 found += 1
     assert found >= 1, (family, k)
+
+
+# --------------------------------------------------------------------------- each function called itself
+# (printed() is cached: mutation testing runs, per mutant, only the tests that called the mutated
+# function when its stats were taken, so the tests below call linear.* directly)
+
+def _lambdified(family, expr):
+    from derive.regular_precessions.symbols import alpha, beta, c0
+    c0_of = {"cylindrical": sp.Integer(1), "conical": alpha * beta, "hyperboloidal": alpha * beta / (4 - 3 * alpha)}[family]
+    return sp.lambdify((alpha, beta), sp.sympify(expr).xreplace({c0: c0_of}), "numpy")
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_minors_are_the_leading_minors_of_the_hessian(family):
+    """linear.definiteness: exactly (m1, m2, m3, m4), the leading principal minors of the family's
+    Hessian, against numpy's determinants of the leading blocks of the Taylor kernel's Hessian."""
+    from derive.regular_precessions import linear
+    from derive.regular_precessions.kernels import CHART
+    minors = linear.definiteness(family, CHART[family])
+    assert len(minors) == 4
+    fs = [_lambdified(family, m) for m in minors]
+    for a, bt in points(family, n=12, seed=3):
+        P = hessian(family, a, bt)
+        want = [float(np.linalg.det(P[:k, :k])) for k in range(1, 5)]
+        got = [float(f(a, bt)) for f in fs]
+        scale = [float(np.max(np.abs(P))) ** k for k in range(1, 5)]
+        # bound: model -- a k x k determinant of entries ~ max|P| to ~ 8 k u max|P|^k (LU), both sides
+        assert all(abs(g - w) <= 1e-13 * s for g, w, s in zip(got, want, scale)), (family, a, bt, got, want)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_resonance_expression_from_the_eigenvalues(family, k):
+    """linear.resonance(k) = k^2 b^2 - (1 + k^2)^2 c with b = omega1^2 + omega2^2, c = omega1^2 omega2^2:
+    evaluated from numpy's eigenvalues of J P at seeded linearly stable points, against the printed
+    expression; it factors as omega2^4 (k r - 1)(r - k)(k r^2 + (1 + k^2) r + k) with r = omega1/omega2,
+    so its sign says on which side of omega1 = k omega2 the point lies."""
+    from derive.regular_precessions import linear
+    from derive.regular_precessions.kernels import CHART
+    f = _lambdified(family, linear.resonance(family, k, CHART[family]))
+    done = 0
+    for a, bt in points(family, n=40, seed=11):
+        lin, _ = eigen_verdict(family, a, bt)
+        if not lin:
+            continue
+        lam = np.linalg.eigvals(J @ hessian(family, a, bt))
+        w2, w1 = sorted(np.abs(lam.imag))[::2]
+        want = k * k * (w1 ** 2 + w2 ** 2) ** 2 - (1 + k * k) ** 2 * w1 ** 2 * w2 ** 2
+        got = float(f(a, bt))
+        # bound: model -- terms of size (1 + k^2)^2 b^2 with b = omega1^2 + omega2^2, each side to
+        # ~1e3 u of it (eigvals of a 4 x 4 and a SymPy expression of ~100 operations)
+        assert abs(got - want) <= 1e-12 * (1 + k * k) ** 2 * (w1 ** 2 + w2 ** 2) ** 2, (family, k, a, bt, got, want)
+        r = w1 / w2
+        assert np.sign(got) == np.sign((k * r - 1) * (r - k)) or abs(r - k) < 1e-9, (family, k, r, got)
+        done += 1
+    assert done >= 5, (family, done)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_invariants_are_chart_independent(family):
+    """b and c are the coefficients of the characteristic polynomial of the linearised flow: every
+    canonical chart gives the same functions of (alpha, beta), where the chart is regular (hence the
+    printed conditions and resonance curves are those of any chart; the minors are not)."""
+    from derive.regular_precessions import linear
+    from derive.regular_precessions.symbols import CHARTS
+    vals = {}
+    for ch in CHARTS:
+        try:
+            b, c = linear.invariants(family, ch)
+        except (ValueError, ZeroDivisionError, KeyError):
+            continue                    # a chart singular at the family's equilibrium
+        fb, fc = _lambdified(family, b), _lambdified(family, c)
+        vals[ch] = [(float(fb(a, bt)), float(fc(a, bt))) for a, bt in points(family, n=8, seed=5)]
+    assert len(vals) >= 2, (family, list(vals))
+    ref = next(iter(vals.values()))
+    for ch, v in vals.items():
+        for (b1, c1), (b2, c2) in zip(ref, v):
+            # bound: model -- the same quantity by two SymPy expressions of ~100 operations: 1e3 u
+            # of b^2 + |c| (b enters squared in every decision)
+            assert abs(b1 - b2) <= 1e-12 * (abs(b1) + 1) and abs(c1 - c2) <= 1e-12 * (b1 * b1 + abs(c1)), (family, ch)
+
+
+def test_default_chart_is_r():
+    from derive.regular_precessions import linear
+    for family in FAMILIES:
+        # exact: the same cached SymPy expressions
+        assert linear.invariants(family) == linear.invariants(family, "r")
+        assert linear.conditions(family) == linear.conditions(family, "r")
+        assert linear.definiteness(family) == linear.definiteness(family, "r")
+        assert linear.resonance(family, 2) == linear.resonance(family, 2, "r")
+    assert linear._invariants("conical") == linear.invariants("conical", "r")
+
+
+def test_invariants_check_the_form_of_the_characteristic_polynomial(monkeypatch):
+    """The derivation's self-check: a matrix that is not a Hessian (A = J P not Hamiltonian) has odd
+    powers of lambda in det(lambda - A), and the derivation stops, naming the family."""
+    from derive.regular_precessions import linear
+    P = sp.Matrix([[1, 1, 0, 0], [0, 2, 0, 0], [0, 0, 1, 0], [0, 0, 1, 3]])
+    monkeypatch.setattr(linear.taylor, "hessian", lambda family, chart="r": P)
+    with pytest.raises(AssertionError) as err:
+        linear._invariants("conical")
+    assert str(err.value) == "conical: the characteristic polynomial is not lambda^4 + b lambda^2 + c"
