@@ -308,6 +308,8 @@ def test_resonance_expression_from_the_eigenvalues(family, k):
         # ~1e3 u of it (eigvals of a 4 x 4 and a SymPy expression of ~100 operations)
         assert abs(got - want) <= 1e-12 * (1 + k * k) ** 2 * (w1 ** 2 + w2 ** 2) ** 2, (family, k, a, bt, got, want)
         r = w1 / w2
+        # bound: decision margin -- the seeded points keep |b^2 - 4c| > 1e-3 b^2 (points()), so r is
+        # known to ~1e-12 and the sign is in doubt only within 1e-9 of the curve r = k
         assert np.sign(got) == np.sign((k * r - 1) * (r - k)) or abs(r - k) < 1e-9, (family, k, r, got)
         done += 1
     assert done >= 5, (family, done)
