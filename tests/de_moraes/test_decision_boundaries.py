@@ -190,3 +190,105 @@ def test_taylor_degree_and_order_rules():
                                   f"got {bad!r}")
     assert ST._exponents(2) == [(2, 0, 0, 0), (1, 1, 0, 0), (1, 0, 1, 0), (1, 0, 0, 1), (0, 2, 0, 0), (0, 1, 1, 0),
                                 (0, 1, 0, 1), (0, 0, 2, 0), (0, 0, 1, 1), (0, 0, 0, 2)]
+
+
+# --------------------------------------------------------------------------- the fields of a verdict
+
+def test_point_verdict_fields_against_the_hessian_kernel():
+    """At a printed point (Table 6, point 1; its linear terms dropped): linear_eigenvalues [rad/s] are
+    n times the eigenvalues of J P, P from the generated ``hessian`` kernel directly (not from
+    analyse_point's assembly of the Taylor coefficients, and with its off-diagonal entries);
+    ``frequencies`` [rad/s] are n times the theorem's; ``point`` is the input."""
+    sat = S.paper_satellite(6)
+    pt = printed_point(6, 0)
+    v = ST.analyse_point(sat, *pt, require_equilibrium=False)
+    n = sat.mean_motion
+    P = nondimensional_P(sat, pt)
+    # bound: not vacuous -- off-diagonal entries far above rounding (the assembly of P is exercised)
+    assert np.count_nonzero(np.abs(P - np.diag(np.diag(P))) > 1e-6 * np.max(np.abs(P))) >= 2
+    want = np.linalg.eigvals(J @ P) * n
+    got = np.array(v.linear_eigenvalues)
+    scale = float(np.max(np.abs(want)))
+    for z in got:
+        # bound: model -- two backward-stable eigensolves of the same matrix assembled two ways (each
+        # entry to a few u): 16 u max|lambda| per eigenvalue (simple, well separated), with n's rounding
+        assert min(abs(z - w) for w in want) <= 16 * 2.0 ** -53 * scale, (z, want)
+    assert len(got) == 4 and v.point == pt
+    # exact: the documented conversion w n of the theorem's frequencies
+    assert v.frequencies == tuple(w * n for w in v.ks.frequencies)
+    w = sorted({round(abs(z.imag) / scale, 12) for z in want}, reverse=True)
+    # bound: model -- as above, relative to max|lambda|
+    assert all(abs(a / scale - b) <= 1e-12 for a, b in zip(v.frequencies, w)), (v.frequencies, w)
+    assert v.stable is v.ks.stable and v.reason == v.ks.reason and v.linearly_stable is True
+
+
+def test_tol_reaches_the_linear_rule_and_the_theorem(linear_boundary):
+    """1e-5 (relative, in the invariants) on the unstable side of the linear boundary: the default
+    tol says linearly unstable (the theorem: False); tol = 1e-4 puts the point in the degenerate
+    band (on the imaginary axis: linearly stable; the theorem undecided)."""
+    sat, at, kind, br = linear_boundary
+    t = solve(sat, at, kind, br, -1e-5)
+    v1 = ST.analyse_point(sat, *at(t), require_equilibrium=False)
+    v2 = ST.analyse_point(sat, *at(t), require_equilibrium=False, tol=1e-4)
+    assert (v1.linearly_stable, v1.stable) == (False, False), v1.reason
+    assert (v2.linearly_stable, v2.stable) == (True, None), v2.reason
+    assert "degenerate" in v2.reason or "frequency" in v2.reason, v2.reason
+
+
+def test_theorem_order_and_taylor_degree(monkeypatch):
+    """analyse_point asks taylor_coefficients for degrees up to max(order, min(available, 6)) and runs
+    the theorem at order min(order, 4) with the caller's tol (recorded calls; a build of degree 8
+    simulated by available_order, the coefficients of the real build returned)."""
+    sat = S.paper_satellite(6)
+    pt = printed_point(6, 0)
+    asked = []
+    real_tc, real_ks, top = ST.taylor_coefficients, ST.kovalev_savchenko, ST.available_order()
+
+    def tc(*args, **kw):
+        asked.append(("degree", args[6] if len(args) > 6 else kw.get("order", 4)))
+        return real_tc(*args[:6], min(args[6] if len(args) > 6 else kw.get("order", 4), top))
+
+    def ks(taylor, order=4, tol=1e-8):
+        asked.append(("theorem", order, tol))
+        return real_ks(taylor, order=4, tol=tol)
+    monkeypatch.setattr(ST, "taylor_coefficients", tc)
+    monkeypatch.setattr(ST, "kovalev_savchenko", ks)
+    monkeypatch.setattr(ST, "available_order", lambda: 8)
+    for order, tol, want in ((4, 1e-8, [("degree", 6), ("theorem", 4, 1e-8)]),
+                             (3, 1e-6, [("degree", 6), ("theorem", 3, 1e-6)]),
+                             (7, 1e-8, [("degree", 7), ("theorem", 4, 1e-8)])):
+        asked.clear()
+        v = ST.analyse_point(sat, *pt, order=order, tol=tol, require_equilibrium=False)
+        assert asked == want and v.taylor_degree == want[0][1], (order, asked)
+
+
+def test_scaled_residual_scales_by_the_largest_moment(monkeypatch):
+    """The angular-momentum terms are scaled by n^2 max(A, B, C), whichever moment is largest."""
+    import dataclasses
+    base = S.paper_satellite(6)
+    pt = printed_point(6, 0)
+    for A, B, C in ((3.0, 2.0, 1.5), (2.0, 3.0, 1.5), (1.5, 2.0, 3.0)):
+        sat = dataclasses.replace(base, A=A * base.A, B=B * base.A, C=C * base.A)
+        n, I = sat.mean_motion, max(sat.A, sat.B, sat.C)
+        monkeypatch.setattr(ST, "equations", lambda *a, v=(0.0, 0.0, 0.0, 5.0 * n * n * I, 0.0, 0.0): v)
+        # exact: as test_scaled_residual_is_the_largest_scaled_derivative (within 1 ulp of 5)
+        assert ST.scaled_residual(sat, *pt) == pytest.approx(5.0, rel=4 * 2.0 ** -52), (A, B, C)
+
+
+def test_verdicts_pass_every_equilibrium_on(monkeypatch):
+    """verdicts(): the stated model has no equilibrium (dm:sec7-equilibria), so the list is empty; with
+    equilibria found (a recorded stand-in for find_equilibria), each is passed on to analyse_point
+    with its own coordinates, and n_starts (default 200) and seed (default 0) reach the search."""
+    import collections
+    from runtime.de_moraes import equilibria as EQ
+    sat = S.paper_satellite(6)
+    L1 = printed_point(6, 0)[0]
+    assert ST.verdicts(sat, L1, n_starts=4) == []
+    Q = collections.namedtuple("Q", "L1 L2 L3 l2 l3")
+    qs = [Q(L1, 1.0, 2.0, 0.3, 0.4), Q(L1, 5.0, 6.0, 0.7, 0.8)]
+    calls = []
+    monkeypatch.setattr(EQ, "find_equilibria", lambda s, l1, *, n_starts, seed: calls.append((s, l1, n_starts, seed)) or qs)
+    monkeypatch.setattr(ST, "analyse_point", lambda s, *p: (s, p))
+    assert ST.verdicts(sat, L1) == [(sat, tuple(q)) for q in qs]
+    assert ST.verdicts(sat, L1, n_starts=7, seed=3) == [(sat, tuple(q)) for q in qs]
+    assert calls == [(sat, L1, 200, 0), (sat, L1, 7, 3)]
