@@ -320,7 +320,7 @@ class LinearNormalForm:
     eigenvalues: the 4 eigenvalues of J P; for 'elliptic': omega = (omega1, omega2),
     omega1 >= omega2 > 0, signs (+-1 energy signs), alpha = signs*omega, D (real 4x4,
     D^T J D = J, z = D Z), residual = max|D^T P D - diag(alpha1, alpha1, alpha2, alpha2)|
-    relative to max|P| max|D|^2 (the part of H2 the normaliser drops)."""
+    relative to max|P| max(1, max|D|^2) (the part of H2 the normaliser drops)."""
     kind: str
     reason: str
     eigenvalues: Tuple[complex, ...]

@@ -24,6 +24,7 @@ import decimal
 import fractions
 import itertools
 import math
+import re
 import warnings
 
 import numpy as np
@@ -523,3 +524,249 @@ def test_verdict_is_invariant_under_a_stretched_pair_of_coordinates(k):
     # each pair separately (the stretch only rescales the eigenvector's components): a few dozen
     # roundings, 64 u relative (measured 1.6e-16 at every k, AVX-512)
     assert abs(got.D0 - want.D0) <= 64 * 2.0 ** -53 * abs(want.D0)
+
+
+# --------------------------------------------------------------------------- the linear step's roots and rules
+
+
+def test_quadratic_roots_of_exact_and_large_integer_invariants():
+    """_quadratic_roots and linear_kind take any real b, c as floats (the invariants of an exact
+    Hessian: Fractions, Decimals, Python ints beyond 2^31, where an integer b*b would wrap in int64):
+    the same results as for their float images, and the roots are complex arrays."""
+    F, Dec = fractions.Fraction, decimal.Decimal
+    for b, c in ((2 ** 32, 1), (2 ** 32, 2 ** 60), (Dec("2.5"), Dec("1")), (Dec("2.5"), 1.0), (2.5, Dec("1")),
+                 (F(5, 2), F(1, 1)), (3, -2), (True, False)):
+        x1, x2 = nf._quadratic_roots(b, c)
+        y1, y2 = nf._quadratic_roots(float(b), float(c))
+        assert x1.dtype == x2.dtype == np.complex128
+        # exact: the same float invariants, the same operations
+        assert (complex(x1), complex(x2)) == (complex(y1), complex(y2)), (b, c)
+        got, want = nf.linear_kind(b, c), nf.linear_kind(float(b), float(c))
+        # exact: as above
+        assert [float(g) for g in got] == [float(w) for w in want], (b, c)
+        # exact: as above
+        assert bool(nf.is_zero_frequency(b, c)) is bool(nf.is_zero_frequency(float(b), float(c))), (b, c)
+    # exact: b = 2^32, c = 1: roots -2^32 (to the rounding of sqrt(2^64 - 4) = 2^32) and -2^-32
+    assert nf._quadratic_roots(2 ** 32, 1)[0] == -(2.0 ** 32)
+    assert int(nf.linear_kind(2 ** 32, 2 ** 60)[0]) == 2    # elliptic: c = S/5, d = 3 S/5 (S = 5 2^60)
+    assert bool(nf.is_zero_frequency(2 ** 32, 1))            # c = 1 <= tol 2^64
+    # exact: the same float frequencies, the same operations
+    assert np.array_equal(nf.resonant_mask(Dec("1.5"), Dec("-0.5"), 4), nf.resonant_mask(1.5, -0.5, 4))
+
+
+def test_quadratic_roots_follow_the_stable_formula():
+    """x1 = -(b + sign(b) sqrt(d))/2, the root of larger modulus, and x2 = c / x1 exactly (the
+    docstring), so that neither root is formed by cancellation: a pair of real roots 1e8, 1e-8
+    (b < 0), roots 1 and 0.1 (x1 = 1 exactly: x2 is c itself, not -b - x1), and the branch
+    x1 = 0 (c = 0, b = 0 or the least subnormal, where -b/2 rounds to 0) gives x2 = -b."""
+    x1, x2 = (complex(x) for x in nf._quadratic_roots(-1e8, 1.0))
+    # bound: model -- the stable formula: a few u relative on each root (cancellation would
+    # lose 8 digits of the small one)
+    assert abs(x1 - 1e8) <= 4 * 2.0 ** -52 * 1e8 and abs(x2 - 1e-8) <= 4 * 2.0 ** -52 * 1e-8
+    x1, x2 = nf._quadratic_roots(-1.1, 0.1)
+    # exact: x1 = (1.1 + sqrt(1.21 - 0.4))/2 rounds to 1 and x2 = 0.1 / 1
+    assert complex(x1) == 1.0 and complex(x2) == 0.1
+    for b in (0.0, 5e-324, -5e-324):
+        x1, x2 = nf._quadratic_roots(b, 0.0)
+        # exact: x1 is 0 and x2 = -b - x1 = -b
+        assert complex(x1) == 0 and complex(x2) == -b, (b, x1, x2)
+
+
+def test_small_real_eigenvalues_of_a_saddle_saddle():
+    """H2 = q1 p1 + 1e-4 q2 p2 (real eigenvalues +-1, +-1e-4, b < 0): the eigenvalues from the
+    invariants are accurate to a few u relative each, the small pair included (the stable formula
+    forms neither root of x^2 + b x + c by cancellation)."""
+    r = linear_normal_form(nf.hessian({(1, 1, 0, 0): 1.0, (0, 0, 1, 1): 1e-4}))
+    assert r.kind == "unstable"
+    got = sorted((l.real for l in r.eigenvalues))
+    # bound: model -- b, c exact to u, the roots x to a few u, their square roots to a few u
+    for g, w in zip(got, (-1.0, -1e-4, 1e-4, 1.0)):
+        assert abs(g - w) <= 8 * 2.0 ** -52 * abs(w), (got, w)     # bound: model -- as above
+
+
+def test_the_rules_are_quiet_on_undefined_input():
+    """The vectorised rules decide NaN and infinite inputs without a floating-point warning (a map
+    passes NaN where a point has no linear step): linear_kind of NaN invariants is unstable,
+    resonant_mask of NaN or infinite frequencies gives no warning and False where k.alpha is NaN."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for b, c in ((0.0, math.nan), (1.0, math.nan), (math.nan, 1.0), (math.nan, math.nan)):
+            assert int(nf.linear_kind(b, c)[0]) == 0, (b, c)
+        assert not nf.resonant_mask(math.nan, 1.0, 4).any()      # exact: NaN compares false
+        mask = nf.resonant_mask(np.array([math.inf, 1.0]), np.array([1.0, -math.inf]), 4)
+    k = nf.resonance_vectors(4)
+    # (0, 1) at alpha1 = inf: |0 inf + 1| is NaN: not resonant; likewise (1, 0) at alpha2 = -inf
+    assert not mask[0, k.index((0, 1))] and not mask[1, k.index((1, 0))]
+
+
+def test_the_zero_frequency_band_is_closed_below():
+    """linear_kind: c = -tol S exactly (a float tie, S = b^2 + |c|) is not below -tol S: degenerate
+    (a zero frequency); the next float below is unstable (a real pair)."""
+    tol = TOL
+    for b in (1.0, 2.0, 0.5):
+        c0 = -tol * b * b / (1 - tol)
+        ties = [c for c in (c0 + k * np.spacing(c0) for k in range(-8, 9)) if c == -(tol * (b * b + abs(c)))]
+        assert ties, b
+        c = ties[0]
+        assert int(nf.linear_kind(b, c, tol)[0]) == 1 and bool(nf.is_zero_frequency(b, c, tol))
+        # exact: one float below the tie
+        assert int(nf.linear_kind(b, np.nextafter(c, -1.0), tol)[0]) == 0
+
+
+# --------------------------------------------------------------------------- the symplectic D
+
+
+def symplectic(seed, size=0.5):
+    """A random symplectic 4x4 matrix exp(J M), M symmetric (scipy's expm, not the code under test)."""
+    from scipy.linalg import expm
+    M = np.random.default_rng(seed).normal(size=(4, 4))
+    return expm(nf.J @ ((M + M.T) / 2 * size))
+
+
+def conjugated(S, a1, a2):
+    """The Hessian P = S^-T diag(a1, a1, a2, a2) S^-1 of H2 = a1 I1 + a2 I2 in the coordinates
+    z = S Z: its modes are not the coordinate pairs, so its eigenvectors carry rounding in every
+    component (not Omega-orthogonal to the last bit)."""
+    Si = np.linalg.inv(S)
+    P = Si.T @ np.diag([a1, a1, a2, a2]) @ Si
+    return (P + P.T) / 2
+
+
+@pytest.mark.parametrize("seed", [0, 1, 3])
+def test_d_is_symplectic_to_rounding_near_a_collision(seed):
+    """linear_normal_form of a non-diagonal Hessian with the frequencies 1 and 0.999 of opposite
+    Krein signs (the eigenvectors lose Omega-orthogonality ~ u / gap = 1e3 u): the symplectic
+    Gram-Schmidt step restores D^T J D = J to rounding, D^T P D = diag(alpha) to rounding, and
+    alpha, signs are those of the construction."""
+    P = conjugated(symplectic(seed), 1.0, -0.999)
+    r = linear_normal_form(P)
+    assert r.kind == "elliptic" and r.signs == (1, -1)
+    D = r.D
+    m2 = float(np.max(np.abs(D))) ** 2
+    u = 2.0 ** -53
+    # bound: model -- Gram-Schmidt, the normalisation and the product D^T J D each round a few
+    # times on terms of size max|D|^2: 32 u max|D|^2 (measured <= 1.1 u max|D|^2, AVX-512; a sign
+    # error in the step leaves the loss ~ u / gap: measured >= 5e3 u max|D|^2)
+    assert np.max(np.abs(D.T @ nf.J @ D - nf.J)) <= 32 * u * m2
+    # bound: model -- the eigenvectors' error ~ u / gap (1e3 u) times max|P| max|D|^2, x 10
+    assert np.max(np.abs(D.T @ P @ D - np.diag([1.0, 1.0, -0.999, -0.999]))) <= 1e4 * u * np.max(np.abs(P)) * m2
+    # bound: model -- the frequencies from the invariants of a rounded P: ~ u / gap relative, x 10
+    assert abs(r.alpha[0] - 1.0) <= 1e4 * u and abs(r.alpha[1] + 0.999) <= 1e4 * u
+
+
+def test_residual_is_relative_to_the_size_of_d():
+    """LinearNormalForm.residual = max|D^T P D - diag(alpha1, alpha1, alpha2, alpha2)| relative to
+    max|P| max|D|^2, at a Hessian whose D has entries above 1 (max|D| = 1.32) and a residual of
+    rounding (non-zero)."""
+    P = conjugated(symplectic(0), 1.3, -0.7)
+    r = linear_normal_form(P)
+    m = float(np.max(np.abs(r.D)))
+    # bound: model -- the window where max(1, m^2), 2 m, m^3 and max(2, m^2) all differ from m^2
+    assert r.kind == "elliptic" and 1.0 < m < math.sqrt(2.0)
+    a1, a2 = r.alpha
+    num = float(np.max(np.abs(r.D.T @ P @ r.D - np.diag([a1, a1, a2, a2]))))
+    assert num > 0.0                   # exact: a residue of rounding, not zero (so the scale shows)
+    # exact: the documented quotient, the same operations on the same D and P
+    assert r.residual == num / (float(np.max(np.abs(P))) * m ** 2)
+    # bound: model -- rounding of the eigenvectors and of D^T P D: a few dozen u
+    assert r.residual < 64 * 2.0 ** -53
+
+
+def contaminated_null_vector(monkeypatch, t):
+    """Replace runtime.normal_form._null_vector so that the vector of the second frequency carries
+    t times the (complex) eigenvector of the first -- the error an eigensolver makes between two
+    close modes, magnified: the symplectic Gram-Schmidt step of linear_normal_form has to remove it."""
+    orig, seen = nf._null_vector, []
+
+    def fake(M):
+        v = orig(M)
+        seen.append(v)
+        return v if len(seen) == 1 else v + t * seen[0]
+    monkeypatch.setattr(nf, "_null_vector", fake)
+
+
+def test_gram_schmidt_removes_a_mode_from_the_other(monkeypatch):
+    """With the second mode's eigenvector contaminated by 0.3 of the first (same Krein sign, a
+    definite non-diagonal Hessian), the Gram-Schmidt step and the renormalisation still give a
+    symplectic D with D^T P D = diag(alpha) to rounding, and the same alpha and signs."""
+    P = conjugated(symplectic(1), 1.3, 0.7)
+    want = linear_normal_form(P)
+    contaminated_null_vector(monkeypatch, 0.3)
+    r = linear_normal_form(P)
+    assert r.kind == "elliptic" and r.signs == want.signs == (1, 1) and r.alpha == want.alpha
+    m2 = float(np.max(np.abs(r.D))) ** 2
+    # bound: model -- as in test_d_is_symplectic_to_rounding_near_a_collision, the contamination
+    # (0.3) removed by Gram-Schmidt adds a few roundings of terms <= max|D|^2: 64 u max|D|^2
+    # (an unnormalised second pair is off by 1 - Omega ~ 0.1)
+    assert np.max(np.abs(r.D.T @ nf.J @ r.D - nf.J)) <= 64 * 2.0 ** -53 * m2
+    # bound: model -- as above, times max|P|
+    assert np.max(np.abs(r.D.T @ P @ r.D - np.diag([1.3, 1.3, 0.7, 0.7]))) <= 64 * 2.0 ** -53 * m2 * np.max(np.abs(P))
+
+
+def test_the_self_check_of_d_raises(monkeypatch):
+    """The D^T J D = J self-check is live: with the second eigenvector dominated 1e9 : 1 by the
+    first, Gram-Schmidt's cancellation leaves a loss ~ 1e9 u ~ 1e-7 >> 1e-10 max|D|^2, and
+    linear_normal_form raises AssertionError naming the error and the scale (not a wrong D)."""
+    P = conjugated(symplectic(1), 1.3, 0.7)
+    contaminated_null_vector(monkeypatch, 1e9)
+    with pytest.raises(AssertionError, match=r"^D\^T J D != J: max error (\S+) \(scale (\S+)\)$") as info:
+        linear_normal_form(P)
+    err, scale = (float(x) for x in re.match(r".*max error (\S+) \(scale (\S+)\)", str(info.value)).groups())
+    # bound: decision threshold -- the check's 1e-10 relative, and far below an O(1) error
+    assert 1e-10 * scale < err < 1e-3 * scale, (err, scale)
+
+
+def forced_elliptic(monkeypatch):
+    """linear_kind that calls a degenerate linear step elliptic: the guard of linear_normal_form
+    against inseparable modes must catch what a wrong rule would let through."""
+    orig = nf.linear_kind
+
+    def fake(b, c, tol=TOL):
+        _, w1, w2 = orig(b, c, tol)
+        return np.asarray(2), w1, w2
+    monkeypatch.setattr(nf, "linear_kind", fake)
+
+
+def test_inseparable_modes_are_degenerate(monkeypatch):
+    """At a non-semisimple 1:-1 collision, H2 = (p1 q2 - p2 q1) + (q1^2 + q2^2)/2 (Williamson's
+    normal form: eigenvalues +-i double with one eigenvector, which is isotropic, a^T J b = 0), and
+    at a zero frequency, the linear step -- told "elliptic" -- returns "degenerate" with the
+    frequencies and the eigenvalues, the reason naming the eigenvector's a^T J b."""
+    forced_elliptic(monkeypatch)
+    H = {(1, 0, 0, 1): -1.0, (0, 1, 1, 0): 1.0, (2, 0, 0, 0): 0.5, (0, 0, 2, 0): 0.5}
+    P = nf.hessian(H)
+    # exact: b = 2, c = 1, d = 0 from the integer Hessian
+    assert nf.invariants(P) == (2.0, 1.0)
+    r = linear_normal_form(P)
+    # exact: the square roots of the exact double root -1
+    assert r.kind == "degenerate" and r.omega == (1.0, 1.0), r
+    assert re.fullmatch(r"eigenvector of i\*1 has a\^T J b = \S+ \(modes not separable\)", r.reason), r.reason
+    # exact: the roots of x^2 + 2 x + 1 are -1, -1: eigenvalues +-i
+    assert sorted(r.eigenvalues, key=lambda z: z.imag) == [-1j, -1j, 1j, 1j]
+    # the zero frequency: the eigenvector of 0 is real (b = 0, a^T J b = 0 = tol |a| |b|)
+    r = linear_normal_form(nf.hessian({(2, 0, 0, 0): 0.5, (0, 2, 0, 0): 0.5, (0, 0, 2, 0): 0.5}))
+    # exact: the roots -1 and 0 of x^2 + x
+    assert r.kind == "degenerate" and r.omega == (1.0, 0.0)
+    assert r.reason == "eigenvector of i*0 has a^T J b = 0 (modes not separable)", r.reason
+    r = kovalev_savchenko(add(H, quartic(*BETAS)))
+    assert r.stable is None and r.reason.startswith("condition 1 fails: eigenvector of i*1 has a^T J b = ")
+
+
+def test_reason_of_the_elliptic_linear_step():
+    """The elliptic linear step's reason is the rule's text (linear_kind: "simple imaginary
+    eigenvalues +-i omega1, +-i omega2")."""
+    r = linear_normal_form(nf.hessian(oscillators(1.3, -0.7)))
+    assert r.kind == "elliptic" and r.reason == "simple imaginary eigenvalues"
+
+
+def test_order_must_be_an_integer():
+    """order is an integer >= 2 (normal_form, birkhoff) and >= 4 (kovalev_savchenko): a float, even
+    an integral one, a string or a bool is rejected with the rule's message."""
+    H = add(oscillators(1.3, -0.7), quartic(*BETAS))
+    for order in (4.0, 2.5, "4", True, np.float64(4.0)):
+        with pytest.raises(nf.InputError) as info:
+            nf.normal_form(H, order)
+        assert str(info.value) == f"order must be an integer >= 2, got {order!r}"
+        with pytest.raises(nf.InputError, match="^order must be an integer >= 2, got "):
+            kovalev_savchenko(H, order=order)
+    assert nf.normal_form(H, np.int64(4)) == nf.normal_form(H, 4)
