@@ -37,6 +37,7 @@ everywhere are searched by hypothesis (derandomized: the same examples in every 
 from __future__ import annotations
 
 import functools
+import inspect
 import math
 import warnings
 
@@ -1239,3 +1240,142 @@ def test_coefficient_names_and_stability_names():
     assert rbe.coefficient_names(3) == ("C_3_3", "S_3_3", "C_3_1", "S_3_1")
     assert rbe.coefficient_names(4)[4:] == ("C_4_4", "S_4_4", "C_4_2", "S_4_2", "C_4_0")
     assert rbe.coefficient_names(2) == ()
+
+
+# =========================================================================== mutation survivors (issue 20)
+
+def test_eps_beta_messages_name_the_argument():
+    """A non-finite eps or beta is refused by real_scalar with the argument's name in the message."""
+    C = {(3, 3): 1e-4, (3, 1): 3e-3}
+    with pytest.raises(InputError) as exc:
+        rbe.stationary_solutions(float("nan"), 0.05, C, {})
+    assert str(exc.value) == "eps must be finite, got nan"
+    with pytest.raises(InputError) as exc:
+        rbe.stationary_solutions(0.01, float("inf"), C, {})
+    assert str(exc.value) == "beta must be finite, got inf"
+
+
+@pytest.mark.parametrize("c31, s31, step_max", [
+    (1000.0, 1.0, 1e-2),          # h0(0) = 1 exactly: not a stopping value
+    (1.0, 1e-3, 1e-2),            # dh0/dpsi(0) = 1 exactly: not a stopping value
+    (1.0, 2.0 ** -7, 2.0 ** -7),  # the first step equals step_max: "exceed" is strict
+    (1.0, 5e-3, 1e-2)])           # a start 5e-3 off: several Newton steps are needed
+def test_refine_converges_from_psi_0(c31, s31, step_max):
+    """_refine (safeguarded Newton on h0, stopping only when a step would increase |h0| or exceed
+    step_max) from psi = 0 on h0 = C31 sin psi + S31 cos psi, whose root -atan(S31/C31) is a
+    closed form: it reaches it within the root error model of test_roots_accuracy."""
+    C, S = {(3, 1): c31}, {(3, 1): s31}
+    psi, h, d = rbe._refine(0.0, c3_of(C, S), step_max)
+    x = -math.atan(s31 / c31)
+    # bound: model, as in test_roots_accuracy: 3E/|dh0/dpsi| + 8u |psi| (atan, the quotient)
+    assert abs(psi - x) <= 3 * h0_eval_error(x, C, S) / abs(dE_typed(3, x, as_names(C, S))) + 8 * U
+    assert (h, d) == tuple(rbe._h0(psi, c3_of(C, S)))       # exact: the values at the returned psi
+
+
+def test_refine_safeguards_at_their_edges():
+    """dh0/dpsi = 0 exactly at the start (C31 = 90 C33, psi = 0): the Newton step is infinite,
+    exceeds step_max, and _refine stops there (no division by zero); a step that leaves |h0|
+    unchanged (h0 = pi cos psi + sin psi, from 0 to -pi: |h0| = pi exactly on both) does not
+    increase |h0| and is taken."""
+    c3 = (90 * 2.0 ** -7, 0.5, 2.0 ** -7, 0.0)
+    assert rbe._h0(0.0, c3) == (0.5, 0.0)        # exact: sin 0 = 0, cos 0 = 1, 90 C33 = C31
+    assert rbe._refine(0.0, c3, 1e-2) == (0.0, 0.5, 0.0)     # exact: no step taken
+    c3 = (1.0, math.pi, 0.0, 0.0)
+    assert abs(rbe._h0(-math.pi, c3)[0]) == abs(rbe._h0(0.0, c3)[0]) == math.pi   # exact: the tie
+    psi, h, _ = rbe._refine(0.0, c3, 10.0)
+    assert psi != 0.0 and abs(h) <= math.pi      # exact: moved, |h0| never increased
+
+
+@pytest.mark.parametrize("C, S, want", [
+    ({}, {(3, 1): 0.3}, [0.5, 1.5]),                       # h0 = S31 cos psi
+    ({}, {(3, 3): 0.01}, [1 / 6, 0.5, 5 / 6, 7 / 6, 1.5, 11 / 6]),   # h0 = -30 S33 cos 3psi
+    ({(3, 3): 0.01}, {}, [0.0, 1 / 3, 2 / 3, 1.0, 4 / 3, 5 / 3])])   # h0 = -30 C33 sin 3psi
+def test_roots_of_a_single_harmonic_term(C, S, want):
+    """h0 with one non-zero coefficient (any one of a1, a3, b3 may set the scale): the roots are
+    closed forms (multiples of pi/6), all simple."""
+    roots, mult = rbe.zero_order_roots(C, S, return_multiple=True)
+    assert not mult.any() and len(roots) == len(want)
+    for x, w in zip(roots, want):
+        # bound: model, as in test_roots_accuracy (3E/|dh0/dpsi| + 8u 2pi for wraps and mirrors)
+        assert circ(x, w * math.pi) <= 3 * h0_eval_error(x, C, S) / abs(dE_typed(3, x, as_names(C, S))) + 8 * U * TWO_PI
+
+
+@pytest.mark.parametrize("C, S, at", [
+    ({(3, 1): 90 * 2.0 ** -7, (3, 3): 2.0 ** -7}, {}, 0.0),           # h0 = (15/16) sin^3 psi
+    ({}, {(3, 1): 90 * 2.0 ** -7, (3, 3): -(2.0 ** -7)}, 0.5)])        # h0 = (15/16) cos^3 psi
+def test_exact_triple_root_is_reported_at_the_centroid(C, S, at):
+    """3 sin psi - sin 3psi = 4 sin^3 psi (and 3 cos psi + cos 3psi = 4 cos^3 psi), with exactly
+    representable coefficients: a triple root at psi = 0 (pi/2) and its mirror, both multiple,
+    reported at the centroid of the cluster (docstring: ~1e-15 rad), not at a single refined
+    candidate (~u^(1/3) from numpy.roots, Newton only linear there: measured 4e-9)."""
+    roots, mult = rbe.zero_order_roots(C, S, return_multiple=True)
+    assert len(roots) == 2 and mult.all()
+    for x, w in zip(roots, (at, at + 1.0)):
+        # bound: decision between the centroid (~1e-15, docstring) and the best single
+        # candidate (measured 4.4e-9): 1e-12, a factor >= 1e3 from both
+        assert circ(x, w * math.pi) <= 1e-12
+    with pytest.warns(RuntimeWarning, match=r"multiple root\(s\)"):
+        assert rbe.stationary_solutions(0.01, 0.3, C, S) == []   # exact: no simple root
+
+
+def test_series_rule_message_off_the_tie():
+    """The refusal names the last term T_3 and the compared T_2 by their values: with the body of
+    test_series_rule_tie_end_to_end (|D3| = 1/2, psi_k = 0) at eps = 1/2, T_3 = 12 |D3| eps^3 =
+    0.75 and T_2 = 3 beta eps^2 = 0.375 (closed forms, exact in binary)."""
+    beta, C33 = 0.5, 2.0 ** -8
+    C = {(3, 1): 0.5 + 10 * C33, (3, 3): C33}
+    psi0 = float(rbe.zero_order_roots(C, {})[0])
+    with pytest.raises(InputError) as exc:
+        rbe.stationary_solutions(0.5, beta, C, {})
+    assert str(exc.value) == (f"eps = 0.5 is not small enough for the series (16) at psi0 = {psi0!r}: "
+                              "the last term T_3 = 0.75 is not smaller than T_2 = 0.375 "
+                              "(T_k = max(|psi_k|, |r_k|, |p_k|) eps^k; no sign of convergence)")
+
+
+@pytest.mark.parametrize("k, tag, er, sr", [(4, "0", "sc", "cc"), (4, "pi/4", "cc", "ss"), (3, "pi/6", "c", "s")])
+def test_lagrange_row_other_ratios_and_a_general_angle(k, tag, er, sr):
+    """lagrange_row for existence ratios the printed tables do not use (sc, cc) and at an angle
+    where the margin depends on the existence numerator (pi/6): with the stability ratio's
+    numerator = factor * ratio * denominator, the value makes the typed E_k vanish at psi_row,
+    and the margin is the typed -dE_k/dpsi there with that value imposed (50 digits)."""
+    value, margin = RS.lagrange_row(k, sp.sympify(tag), er, sr)
+    co = ({"C_3_1": 0.31, "S_3_1": -0.23, "C_3_3": 0.011, "S_3_3": 0.0085} if k == 3 else
+          {"C_4_2": 0.27, "S_4_2": 0.19, "C_4_4": 0.0093, "S_4_4": -0.0071})
+    y = 0.37                                     # the stability ratio, arbitrary
+    with mpmath.workdps(50):
+        x = mpmath.pi / 6 if tag == "pi/6" else (mpmath.pi / 4 if tag == "pi/4" else mpmath.mpf(0))
+        # the stability ratio first (the existence value may depend on its numerator: pi/6)
+        st_co = with_ratio(co, sr, y, exact=True)
+        both = with_ratio(st_co, er, ev(value, st_co), exact=True)
+        assert abs(E_typed(k, x, both, mpmath)) <= mpmath.mpf(10) ** -45   # bound: model, 50 digits, terms <= 1
+        want = -dE_typed(k, x, both, mpmath)
+        # the margin's free symbols: the denominators, the stability ratio and the coefficients
+        # not substituted; the existence numerator is NOT among them (its value is imposed)
+        got = ev(margin, {RATIO_SYM[sr].name: y, **co})
+        assert abs(got - want) <= mpmath.mpf(10) ** -45                        # bound: as above
+    assert RATIO_SYM[er] not in margin.free_symbols
+
+
+def test_multiple_root_warning_names_the_immediate_caller():
+    """stacklevel=2: the RuntimeWarning of a multiple root names the frame that called
+    stationary_solutions' body: this file at the call's line, or, under the mutation driver,
+    mutmut's trampoline (which then sits between the two)."""
+    C = {(3, 1): 90 * 2.0 ** -7, (3, 3): 2.0 ** -7}
+    trampolined = hasattr(rbe, "x_stationary_solutions__mutmut_orig")
+    with pytest.warns(RuntimeWarning) as rec:
+        line = inspect.currentframe().f_lineno + 1
+        rbe.stationary_solutions(0.01, 0.3, C, {})
+    (w,) = rec
+    if trampolined:
+        assert w.filename.endswith("mutmut/mutation/trampoline.py")
+    else:
+        assert (w.filename, w.lineno) == (__file__, line)
+
+
+def test_validate_coefficients_drops_a_zero_odd_term_and_keeps_the_rest():
+    """A zero coefficient with n - k odd (or S_{n,0}) is accepted and dropped; the keys after it
+    are still validated and kept (docstring)."""
+    assert rbe.validate_coefficients({(3, 2): 0.0, (3, 1): 1.0}, {(4, 0): 0.0, (4, 2): 0.5}) == \
+        ({(3, 1): 1.0}, {(4, 2): 0.5})                       # exact: values passed through float()
+    with pytest.raises(InputError):
+        rbe.validate_coefficients({(3, 2): 0.0, (9, 1): 1.0}, {})
