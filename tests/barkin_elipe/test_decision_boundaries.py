@@ -1379,3 +1379,20 @@ def test_validate_coefficients_drops_a_zero_odd_term_and_keeps_the_rest():
         ({(3, 1): 1.0}, {(4, 2): 0.5})                       # exact: values passed through float()
     with pytest.raises(InputError):
         rbe.validate_coefficients({(3, 2): 0.0, (9, 1): 1.0}, {})
+
+
+@pytest.mark.parametrize("psi0", [math.pi / 5, 0.3, 1.1, 2.0])
+def test_triple_root_at_a_generic_angle_is_reported_at_the_centroid(psi0):
+    """h0 = K 4 sin^3(psi - psi0) = K [3 sin(psi - psi0) - sin(3 psi - 3 psi0)] (h0 = C31 sin psi +
+    S31 cos psi - 30 C33 sin 3psi - 30 S33 cos 3psi, test_roots_of_a_single_harmonic_term): a triple
+    root at a generic angle (its coefficients rounded, so the cluster is split by ~u^(1/3)), reported
+    multiple, at the centroid psi0 and its mirror (not at an angle scaled by a wrong factor)."""
+    K = 2.0 ** -5
+    C = {(3, 1): 3 * K * math.cos(psi0), (3, 3): K * math.cos(3 * psi0) / 30}
+    S = {(3, 1): -3 * K * math.sin(psi0), (3, 3): -K * math.sin(3 * psi0) / 30}
+    roots, mult = rbe.zero_order_roots(C, S, return_multiple=True)
+    assert len(roots) == 2 and mult.all()
+    for x in roots:
+        # bound: model, the centroid is a symmetric function of the cluster (a coefficient ratio:
+        # error ~ u; measured <= 8.9e-16), a single candidate is off by ~u^(1/3) = 6e-6: 1e-12
+        assert min(circ(x, psi0), circ(x, psi0 + math.pi)) <= 1e-12, (psi0, roots)
