@@ -29,37 +29,16 @@ import warnings
 
 import numpy as np
 import pytest
-from scipy.optimize import brentq
 
 from runtime import normal_form as nf
 from runtime.normal_form import kovalev_savchenko, linear_normal_form
+from tests.test_normal_form_boundaries import expected_d0, oscillators, quartic, solve
 
 # bound: decision threshold -- runtime.normal_form's default tolerance (the band of its rules)
 TOL = 1e-8
 # bound: model -- the test points sit at half and at twice the band edge |m| = tol (module docstring)
 INSIDE, OUTSIDE = 0.5, 2.0
-XTOL = dict(xtol=1e-300, rtol=4 * 2.0 ** -52, maxiter=500)
 BETAS = (0.3, -0.2, 0.5)            # a quartic part with D0 far from 0 at the frequencies used here
-
-
-def oscillators(a1, a2):
-    """H2 = a1 (q1^2 + p1^2)/2 + a2 (q2^2 + p2^2)/2."""
-    return {(2, 0, 0, 0): a1 / 2, (0, 2, 0, 0): a1 / 2, (0, 0, 2, 0): a2 / 2, (0, 0, 0, 2): a2 / 2}
-
-
-def quartic(b11, b12, b22):
-    """beta11 I1^2 + 2 beta12 I1 I2 + beta22 I2^2 with I_k = (q_k^2 + p_k^2)/2, as Taylor entries."""
-    H = {}
-    for pair, coef in (((0, 1), b11), ((2, 3), b22)):
-        for e, c in (((4, 0), 0.25), ((2, 2), 0.5), ((0, 4), 0.25)):
-            key = [0, 0, 0, 0]
-            key[pair[0]], key[pair[1]] = e
-            H[tuple(key)] = H.get(tuple(key), 0.0) + coef * c
-    for e1, c1 in (((2, 0), 0.5), ((0, 2), 0.5)):
-        for e2, c2 in (((2, 0), 0.5), ((0, 2), 0.5)):
-            key = (e1[0], e1[1], e2[0], e2[1])
-            H[key] = H.get(key, 0.0) + 2 * b12 * c1 * c2
-    return H
 
 
 def add(*parts):
@@ -70,19 +49,11 @@ def add(*parts):
     return out
 
 
-def expected_d0(b11, b12, b22, a1, a2):
-    return -(b11 * a2 ** 2 - 2 * b12 * a1 * a2 + b22 * a1 ** 2)
-
-
 def quartic_scale(b11, b12, b22, a1, a2):
     """S of the D0 = 0 test without a cubic part: max(terms, omega1^2 max|h4|), max|h4| =
     max(|beta11|, 2|beta12|, |beta22|) (the quartic in complex normal coordinates)."""
     terms = abs(b11) * a2 ** 2 + 2 * abs(b12 * a1 * a2) + abs(b22) * a1 ** 2
     return max(terms, max(abs(a1), abs(a2)) ** 2 * max(abs(b11), 2 * abs(b12), abs(b22)))
-
-
-def solve(f, lo, hi):
-    return brentq(f, lo, hi, **XTOL)
 
 
 def eigenvalues_of(H):

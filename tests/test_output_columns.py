@@ -38,10 +38,8 @@ Found by these checks and fixed: map.csv and the figures' rp_<family>.csv wrote 
 source with two columns exchanged, compiled and monkeypatched; the committed files untouched) and
 shows that the checks fail, among them omega1 <-> omega2 in figures.write_csv.
 """
-import contextlib
 import csv
 import inspect
-import io
 import json
 import math
 import textwrap
@@ -50,7 +48,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime.cli import main
+from tests.test_cli import run, run_json
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "runtime" / "examples"
@@ -61,23 +59,6 @@ U = 2.0 ** -53
 # so within 2 BOUND of each other; a swapped column (|omega1 - omega2| >= 1e-3 at these rows) or a
 # value printed with 12 digits (1e-12) exceeds it
 KERNEL_PATHS = 4e-13
-
-
-def run(argv):
-    """(status, stdout, stderr) of main(argv) in this process."""
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            status = main([str(a) for a in argv])
-        except SystemExit as exc:
-            status = exc.code
-    return status, out.getvalue(), err.getvalue()
-
-
-def run_json(argv):
-    status, out, err = run([*argv, "--json", "-q"])
-    assert status == 0, err
-    return json.loads(out)
 
 
 def read_csv(path):

@@ -83,16 +83,7 @@ def m_exist(family):
 def eigen_real_part(family, alpha, beta):
     """max |Re lambda| / max |lambda| over the eigenvalues of J P, P the Hessian of the Taylor
     kernel at the family's equilibrium, by numpy.linalg.eigvals."""
-    t = V.taylor(family, alpha, beta, order=2)
-    P = np.zeros((4, 4))
-    for e, c in t.items():
-        idx = [i for i, a in enumerate(e) for _ in range(a)]
-        i, j = idx
-        if i == j:
-            P[i, i] += 2 * c
-        else:
-            P[i, j] += c
-            P[j, i] += c
+    P = V.nf.hessian(V.taylor(family, alpha, beta, order=2))
     lam = np.linalg.eigvals(J @ P)
     return float(np.max(np.abs(lam.real)) / np.max(np.abs(lam))), bool(np.all(np.linalg.eigvalsh(P) > 0)
                                                                         or np.all(np.linalg.eigvalsh(P) < 0))

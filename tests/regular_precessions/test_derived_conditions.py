@@ -70,16 +70,9 @@ def printed_stable(family, a, bt):
 
 
 def hessian(family, a, bt):
-    t = V.taylor(family, a, bt, order=2)
-    P = np.zeros((4, 4))
-    for e, c in t.items():
-        i, j = [k for k, n in enumerate(e) for _ in range(n)]
-        if i == j:
-            P[i, i] += 2 * c
-        else:
-            P[i, j] += c
-            P[j, i] += c
-    return P
+    """P from the Taylor kernel's degree-2 coefficients (runtime.normal_form.hessian: an assembly the
+    printed conditions under test do not use)."""
+    return V.nf.hessian(V.taylor(family, a, bt, order=2))
 
 
 def eigen_verdict(family, a, bt):
